@@ -508,4 +508,27 @@ void IncompressibleFlow::setOldPressureCorrection(const Eigen::VectorXd& dp) {
     cellGradient(geo_, dp_, settings_.gradient, gradDp_);
 }
 
+FlowState IncompressibleFlow::saveState() const {
+    return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), dp_.cells(), dp_.boundary(),
+                     phi_, convOld_, haveOld_, gradU_, gradDp_, time_, timeIndex_};
+}
+
+void IncompressibleFlow::restoreState(const FlowState& s) {
+    if (s.Ucells.rows() != mesh_.nCells() || s.phi.size() != mesh_.nFaces())
+        throw Error("restoreState: the state belongs to another mesh");
+    U_.cells() = s.Ucells;
+    U_.boundary() = s.Uboundary;
+    p_.cells() = s.pCells;
+    p_.boundary() = s.pBoundary;
+    dp_.cells() = s.dpCells;
+    dp_.boundary() = s.dpBoundary;
+    phi_ = s.phi;
+    convOld_ = s.convOld;
+    haveOld_ = s.haveOld;
+    gradU_ = s.gradU;
+    gradDp_ = s.gradDp;
+    time_ = s.time;
+    timeIndex_ = s.timeIndex;
+}
+
 } // namespace dfdrl

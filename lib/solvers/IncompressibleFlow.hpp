@@ -42,6 +42,18 @@ struct StepReport {
     double continuityError = 0.0; // max |Σ φ| / V · Δt over cells
 };
 
+/// Everything that carries over from one step to the next: restoring it continues the run bit
+/// for bit (the RL environment resets every episode to one stored state this way).
+struct FlowState {
+    Eigen::MatrixXd Ucells, Uboundary, pCells, pBoundary, dpCells, dpBoundary;
+    Eigen::VectorXd phi;
+    Eigen::MatrixXd convOld;
+    bool haveOld = false;
+    CellGradients gradU, gradDp;
+    double time = 0.0;
+    long timeIndex = 0;
+};
+
 class IncompressibleFlow {
 public:
     /// U (3 components) and p (1 component) must have a condition on every non-empty patch.
@@ -81,6 +93,15 @@ public:
     /// Sets φ from the current U (interpolated, boundary values on the boundary) and removes its
     /// divergence with one projection; call after setting an initial U.
     void initialiseFluxes();
+
+    /// Re-evaluates the boundary values of U after its conditions changed outside a time step
+    /// (a control signal was set), so that the next step starts from them.
+    void boundaryConditionsChanged() { evaluateVelocityBoundary(); }
+
+    /// A copy of the state (fields, fluxes, the time-integration history), and its restoration.
+    /// The boundary conditions' own parameters (e.g. a jet amplitude) are not part of it.
+    FlowState saveState() const;
+    void restoreState(const FlowState& state);
 
     const StepReport& lastStep() const { return report_; }
     const PhaseTimers& timers() const { return timers_; }
