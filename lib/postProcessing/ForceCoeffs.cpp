@@ -57,11 +57,28 @@ std::vector<Label> patchIds(const PolyMesh& mesh, const std::vector<std::string>
     }
     return ids;
 }
+std::vector<const JetCondition*> jetConditions(const VolField* U) {
+    std::vector<const JetCondition*> jets;
+    if (U)
+        for (Label p = 0; p < static_cast<Label>(U->mesh().patches().size()); ++p)
+            if (const auto* jet = dynamic_cast<const JetCondition*>(U->condition(p)))
+                jets.push_back(jet);
+    return jets;
+}
+
+std::vector<std::string> columnNames(const std::vector<const JetCondition*>& jets) {
+    std::vector<std::string> names{"Time", "Cd", "Cl", "Cd_p", "Cd_v", "Cl_p", "Cl_v"};
+    for (const JetCondition* jet : jets)
+        names.push_back("Qstar_" + jet->mesh().patches()[jet->patchIndex()].name);
+    return names;
+}
+
 } // namespace
 
 ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& settings,
                          const FunctionObjectContext& ctx)
     : FunctionObject(name), settings_(settings), patchIds_(patchIds(ctx.mesh, settings.patches, name)),
+      jets_(jetConditions(ctx.U)),
       file_(ctx.outputDir / "coefficient.dat",
             {"Force coefficients",
              fmt::format("patches : ({})", fmt::join(settings.patches, " ")),
@@ -69,12 +86,15 @@ ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& set
              fmt::format("liftDir : ({} {} {})", settings.liftDir.x(), settings.liftDir.y(), settings.liftDir.z()),
              fmt::format("magUInf : {}", settings.magUInf), fmt::format("lRef    : {}", settings.lRef),
              fmt::format("Aref    : {}", settings.Aref), fmt::format("rho     : {}", settings.rho), ""},
-            {"Time", "Cd", "Cl", "Cd_p", "Cd_v", "Cl_p", "Cl_v"}) {}
+            columnNames(jets_)) {}
 
 void ForceCoeffs::execute(const FlowView& flow) {
     latest_ = computeForceCoefficients(flow, patchIds_, settings_);
-    file_.writeRow(flow.time, {latest_.Cd, latest_.Cl, latest_.CdPressure, latest_.CdViscous, latest_.ClPressure,
-                               latest_.ClViscous});
+    std::vector<double> row{latest_.Cd,         latest_.Cl,        latest_.CdPressure,
+                            latest_.CdViscous,  latest_.ClPressure, latest_.ClViscous};
+    for (const JetCondition* jet : jets_)
+        row.push_back(normalisedFlowRate(*jet, settings_.magUInf, settings_.lRef));
+    file_.writeRow(flow.time, row);
 }
 
 } // namespace dfdrl

@@ -14,9 +14,12 @@
 //     dragDir: [1, 0, 0]
 //     liftDir: [0, 1, 0]
 // Output: postProcessing/forceCoeffs/<startTime>/coefficient.dat with the columns
-//     Time Cd Cl Cd_p Cd_v Cl_p Cl_v
+//     Time Cd Cl Cd_p Cd_v Cl_p Cl_v [Qstar_<patch> ...]
+// and, for every syntheticJet patch of U, its normalised flow rate Q* = Q / (U∞ lRef)
+// (paper §3.2) at the same time.
 #include <optional>
 
+#include "finiteVolume/JetCondition.hpp"
 #include "postProcessing/FunctionObject.hpp"
 
 namespace dfdrl {
@@ -48,6 +51,7 @@ public:
 private:
     ForceCoeffsSettings settings_;
     std::vector<Label> patchIds_;
+    std::vector<const JetCondition*> jets_;
     DatFile file_;
     ForceCoefficients latest_;
 };

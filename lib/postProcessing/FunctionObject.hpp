@@ -51,6 +51,7 @@ private:
 struct FunctionObjectContext {
     std::filesystem::path outputDir; // postProcessing/<name>/<startTime>
     const PolyMesh& mesh;
+    const VolField* U = nullptr;     // the velocity, whose conditions (e.g. jets) a function may report on
 };
 
 using FunctionObjectRegistry =

@@ -50,7 +50,7 @@ TEST(CylinderFoamDRL, CoarseRunWritesTimesForcesAndProbes) {
     EXPECT_TRUE(fs::exists(dir / "0.05/p"));
     EXPECT_TRUE(fs::exists(dir / "0.05/phi"));
     const std::string coeffs = readFile(dir / "postProcessing/forceCoeffs/0/coefficient.dat");
-    EXPECT_NE(coeffs.find("# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\n"), std::string::npos);
+    EXPECT_NE(coeffs.find("# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\tQstar_jet1\tQstar_jet2\n"), std::string::npos);
     // 100 steps plus the initial state
     EXPECT_EQ(std::count(coeffs.begin(), coeffs.end(), '\n'), 10 + 101);
     EXPECT_TRUE(fs::exists(dir / "postProcessing/probes/0/p.dat"));
