@@ -5,6 +5,19 @@
 
 namespace dfdrl {
 
+std::vector<double> upwardCrossings(const std::vector<double>& t, const std::vector<double>& signal, double level,
+                                    double fromTime) {
+    std::vector<double> crossings;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        if (t[i - 1] < fromTime)
+            continue;
+        const double a = signal[i - 1] - level, b = signal[i] - level;
+        if (a < 0 && b >= 0)
+            crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
+    }
+    return crossings;
+}
+
 ForceStatistics forceStatistics(const std::vector<double>& t, const std::vector<double>& Cd,
                                 const std::vector<double>& Cl, double fromTime, double lRef, double Uinf) {
     ForceStatistics s;
@@ -31,13 +44,7 @@ ForceStatistics forceStatistics(const std::vector<double>& t, const std::vector<
     s.stdCl = std::sqrt(s.stdCl);
     s.rmsCl = std::sqrt(s.rmsCl);
 
-    // Upward crossings of the mean lift.
-    std::vector<double> crossings;
-    for (std::size_t i = first + 1; i < t.size(); ++i) {
-        const double a = Cl[i - 1] - s.meanCl, b = Cl[i] - s.meanCl;
-        if (a < 0 && b >= 0)
-            crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
-    }
+    const std::vector<double> crossings = upwardCrossings(t, Cl, s.meanCl, t[first]);
     if (crossings.size() >= 3) {
         s.periods = static_cast<int>(crossings.size()) - 1;
         s.frequency = s.periods / (crossings.back() - crossings.front());

@@ -13,6 +13,11 @@ struct ForceStatistics {
     int periods = 0;
 };
 
+/// Times at which `signal` crosses `level` upwards, at or after `fromTime` (linear interpolation
+/// between samples).
+std::vector<double> upwardCrossings(const std::vector<double>& t, const std::vector<double>& signal, double level,
+                                    double fromTime);
+
 /// Statistics of samples with times t (ascending), over the samples with t >= fromTime.
 ForceStatistics forceStatistics(const std::vector<double>& t, const std::vector<double>& Cd,
                                 const std::vector<double>& Cl, double fromTime, double lRef, double Uinf);

@@ -1,0 +1,43 @@
+#include "control/Reward.hpp"
+
+#include <cmath>
+#include <numeric>
+
+#include "core/Error.hpp"
+#include "postProcessing/ForceStatistics.hpp"
+
+namespace dfdrl {
+
+double dragReward(const RewardSettings& settings, std::span<const double> cd, std::span<const double> cl) {
+    if (cd.empty() || cd.size() != cl.size())
+        throw Error("dragReward: the action period has no samples, or C_D and C_L differ in length");
+    const double n = static_cast<double>(cd.size());
+    const double meanCd = std::accumulate(cd.begin(), cd.end(), 0.0) / n;
+    const double meanCl = std::accumulate(cl.begin(), cl.end(), 0.0) / n;
+    return settings.baselineCd - meanCd - settings.liftWeight * std::abs(meanCl);
+}
+
+double baselineDrag(const ForceHistory& history, double from, double to) {
+    const ForceHistory w = history.window(from, to);
+    const std::vector<double>& t = w.time();
+    const std::vector<double>& cd = w.column("Cd");
+    const std::vector<double>& cl = w.column("Cl");
+    const double meanCl = std::accumulate(cl.begin(), cl.end(), 0.0) / static_cast<double>(cl.size());
+    const std::vector<double> crossings = upwardCrossings(t, cl, meanCl, t.front());
+    if (crossings.size() < 3)
+        throw InputError(fmt::format("{}: the uncontrolled run holds {} lift period(s) in [{:g}, {:g}]; the drag "
+                                     "baseline needs at least two (run it longer, or widen the window)",
+                                     history.describeSources(), crossings.empty() ? 0 : crossings.size() - 1, from, to));
+    // Trapezoidal mean of C_D over [first crossing, last crossing].
+    double integral = 0.0;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+        const double a = std::max(t[i - 1], crossings.front()), b = std::min(t[i], crossings.back());
+        if (b <= a)
+            continue;
+        const auto at = [&](double x) { return cd[i - 1] + (cd[i] - cd[i - 1]) * (x - t[i - 1]) / (t[i] - t[i - 1]); };
+        integral += 0.5 * (at(a) + at(b)) * (b - a);
+    }
+    return integral / (crossings.back() - crossings.front());
+}
+
+} // namespace dfdrl
