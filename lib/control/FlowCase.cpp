@@ -62,13 +62,15 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd, const Dicti
 
 } // namespace
 
-FlowCase::FlowCase(const std::filesystem::path& dir) : case_(dir) {
+FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& options) : case_(dir) {
     const Dictionary controlDict = Dictionary::readFile(case_.system("controlDict"));
     control_ = readRunControl(controlDict);
     const IncompressibleFlowSettings settings = readFlowSettings(case_, controlDict);
 
     mesh_ = std::make_unique<PolyMesh>(readPolyMesh(case_.polyMesh()));
-    startTime_ = control_.startFrom == "latestTime" ? case_.latestTime() : control_.startTime;
+    startTime_ = options.startTime        ? *options.startTime
+                 : control_.startFrom == "latestTime" ? case_.latestTime()
+                                                      : control_.startTime;
     const std::string timeName = CaseDirectory::timeName(startTime_, control_.timePrecision);
     const std::filesystem::path timeDir = case_.root() / timeName;
     if (!std::filesystem::is_directory(timeDir))
@@ -92,10 +94,19 @@ FlowCase::FlowCase(const std::filesystem::path& dir) : case_(dir) {
         for (const std::string& name : functions->keys()) {
             const Dictionary fd = functions->subDict(name);
             const std::string type = fd.get<std::string>("type");
+            if (!options.functionObjects) {
+                // Constructing one would open (and truncate) its output files.
+                if (type == "forceCoeffs" && !forceSettings_)
+                    forceSettings_.emplace(name, ForceCoeffsSettings::read(fd));
+                functions->ignore(name);
+                continue;
+            }
             FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, &flow_->U()};
             functions_.push_back(functionObjects().create(type, fd.location("type"), name, fd, ctx));
-            if (auto* fc = dynamic_cast<ForceCoeffs*>(functions_.back().get()); fc && !forces_)
+            if (auto* fc = dynamic_cast<ForceCoeffs*>(functions_.back().get()); fc && !forces_) {
                 forces_ = fc;
+                forceSettings_.emplace(name, fc->settings());
+            }
         }
     }
     controlDict.checkAllRead();
@@ -160,13 +171,15 @@ std::vector<std::string> FlowCase::describe() const {
     return lines;
 }
 
-long FlowCase::run() {
+long FlowCase::run(const std::function<void()>& beforeStep) {
     const long nSteps = stepsToRun();
     const long writeEvery = std::max(1L, std::lround(control_.writeInterval / flow_->deltaT()));
     const double t0 = wallTime();
     double tReport = t0;
     for (long step = 1; step <= nSteps; ++step) {
         try {
+            if (beforeStep)
+                beforeStep();
             advance();
         } catch (const DivergenceError&) {
             log::warning("the run diverged; the last written time folder holds the last good state");

@@ -4,7 +4,9 @@
 // time, and the function objects.  The application's time loop and the RL environment both
 // drive it through advance().
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "io/CaseDirectory.hpp"
@@ -22,9 +24,16 @@ struct RunControl {
     int timePrecision = 8;      // significant digits of time folder names
 };
 
+/// How a FlowCase is opened when not as controlDict says (the RL environment's way).
+struct FlowCaseOptions {
+    std::optional<double> startTime;   // instead of controlDict's startFrom/startTime
+    bool functionObjects = true;       // false: none run and none writes (controlDict's forceCoeffs
+                                       // settings are still read, for forceSettings())
+};
+
 class FlowCase {
 public:
-    explicit FlowCase(const std::filesystem::path& caseDir);
+    explicit FlowCase(const std::filesystem::path& caseDir, const FlowCaseOptions& options = {});
 
     const CaseDirectory& caseDir() const { return case_; }
     const PolyMesh& mesh() const { return *mesh_; }
@@ -39,13 +48,16 @@ public:
     /// Writes the current time folder (U, p, phi and the old convection term), atomically.
     void writeTime() const;
     /// Runs to endTime, writing every writeInterval; prints progress. Returns the steps taken.
-    long run();
+    /// `beforeStep` (if given) runs before every time step: where a controller sets the jets.
+    long run(const std::function<void()>& beforeStep = {});
 
     /// Force coefficients of the forceCoeffs function object, one entry per step (empty if none).
     const std::vector<double>& timeHistory() const { return tHist_; }
     const std::vector<double>& cdHistory() const { return cdHist_; }
     const std::vector<double>& clHistory() const { return clHist_; }
     const ForceCoeffs* forceCoeffs() const { return forces_; }
+    /// The first forceCoeffs function of controlDict: its name and settings (nullopt if none).
+    const std::optional<std::pair<std::string, ForceCoeffsSettings>>& forceSettings() const { return forceSettings_; }
     /// The settings as resolved, for the banner.
     std::vector<std::string> describe() const;
 
@@ -58,6 +70,7 @@ private:
     std::unique_ptr<IncompressibleFlow> flow_;
     std::vector<std::unique_ptr<FunctionObject>> functions_;
     ForceCoeffs* forces_ = nullptr;
+    std::optional<std::pair<std::string, ForceCoeffsSettings>> forceSettings_;
     double startTime_ = 0.0;
     std::vector<double> tHist_, cdHist_, clHist_;
 };

@@ -1,12 +1,14 @@
-// cylinderFoamDRL: incompressible flow around the cylinder (uncontrolled for now).
+// cylinderFoamDRL: incompressible flow around the cylinder, with or without jet control.
 //
 //   cylinderFoamDRL [-case DIR]
 //
 // Reads the case (system/, constant/, the start time folder), runs to endTime writing time
-// folders and postProcessing/ output, and prints a force and Strouhal summary.
+// folders and postProcessing/ output, and prints a force and Strouhal summary.  If
+// constant/controlProperties names a controller, it sets the jets before every step.
 #include <cstdio>
 
 #include "control/FlowCase.hpp"
+#include "control/JetControl.hpp"
 #include "core/Log.hpp"
 #include "postProcessing/ForceStatistics.hpp"
 #include "core/Application.hpp"
@@ -18,12 +20,15 @@ int main(int argc, char** argv) {
                           "Incompressible Navier-Stokes around the cylinder, projection method.",
                           {}, [](const ApplicationArgs& args) {
         FlowCase flowCase(args.caseDir);
+        const std::unique_ptr<JetControl> control = JetControl::read(flowCase);
         for (const std::string& line : flowCase.describe())
+            log::info("{}", line);
+        for (const std::string& line : control ? control->describe() : std::vector<std::string>{"controller  : none"})
             log::info("{}", line);
         log::info("");
 
         const double t0 = wallTime();
-        const long steps = flowCase.run();
+        const long steps = control ? flowCase.run([&] { control->beforeStep(); }) : flowCase.run();
         const double wall = wallTime() - t0;
         log::info("");
         log::info("{} steps in {:.2f} s: {:.3f} ms per step ({:.3f} us per cell-step)", steps, wall,

@@ -1,0 +1,72 @@
+#pragma once
+// A coarse copy of the Re100 tutorial (4 509 cells) for the plant tests; developedCase() also
+// runs it uncontrolled to t = 4 (≈ 3 shedding periods), once for all test processes of this
+// build (ctest runs each test in its own process, several at a time): the result is kept in
+// the build tree, guarded by a file lock, and redone when the applications are rebuilt.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "../apps/AppTestSupport.hpp"
+
+namespace dfdrl::test {
+
+inline std::filesystem::path copyOfCoarseTutorial(const std::string& name) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dfdrl_plant_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(re100Tutorial, dir, fs::copy_options::recursive);
+    for (const char* f : {"log.cylinderMesh", "log.cylinderFoamDRL"})
+        fs::remove(dir / f);
+    substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: coarse");
+    const RunResult mesh = run((binDir / "cylinderMesh").string() + " -case " + dir.string());
+    if (mesh.status != 0)
+        throw std::runtime_error("cylinderMesh failed:\n" + mesh.output);
+    return dir;
+}
+
+/// The uncontrolled coarse flow developed to t = 4, written at t = 4 with its force history.
+inline const std::filesystem::path& developedCase() {
+    namespace fs = std::filesystem;
+    static const fs::path dir = [] {
+        const fs::path d = fs::path(DFDRL_BINARY_DIR) / "tests/plantCases/developed";
+        const fs::path marker = d / "developed.complete";
+        fs::create_directories(d.parent_path());
+        const int lock = ::open((d.parent_path() / "developed.lock").c_str(), O_CREAT | O_RDWR, 0644);
+        if (lock < 0 || ::flock(lock, LOCK_EX) != 0)
+            throw std::runtime_error("cannot lock " + d.parent_path().string());
+        const auto built = std::max(fs::last_write_time(binDir / "cylinderFoamDRL"),
+                                    fs::last_write_time(binDir / "cylinderMesh"));
+        if (!fs::exists(marker) || fs::last_write_time(marker) < built) {
+            const fs::path fresh = copyOfCoarseTutorial("developing");
+            substituteInFile(fresh / "system/controlDict", "endTime: 8", "endTime: 4");
+            substituteInFile(fresh / "system/controlDict", "writeInterval: 1 ", "writeInterval: 4 ");
+            const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + fresh.string());
+            if (r.status != 0)
+                throw std::runtime_error("cylinderFoamDRL failed:\n" + r.output);
+            fs::remove_all(d);
+            fs::copy(fresh, d, fs::copy_options::recursive);
+            fs::remove_all(fresh);
+            std::ofstream(marker) << "t = 4\n";
+        }
+        ::flock(lock, LOCK_UN);
+        ::close(lock);
+        return d;
+    }();
+    return dir;
+}
+
+/// A fresh copy of the developed case (tests that run from it must not share outputs).
+inline std::filesystem::path copyOfDevelopedCase(const std::string& name) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("dfdrl_plant_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(developedCase(), dir, fs::copy_options::recursive);
+    fs::remove(dir / "developed.complete");
+    return dir;
+}
+
+} // namespace dfdrl::test
