@@ -92,7 +92,7 @@ FlowCase::FlowCase(const std::filesystem::path& dir) : case_(dir) {
         for (const std::string& name : functions->keys()) {
             const Dictionary fd = functions->subDict(name);
             const std::string type = fd.get<std::string>("type");
-            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_};
+            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, case_.root()};
             functions_.push_back(functionObjects().create(type, fd.location("type"), name, fd, ctx));
             if (auto* fc = dynamic_cast<ForceCoeffs*>(functions_.back().get()); fc && !forces_)
                 forces_ = fc;

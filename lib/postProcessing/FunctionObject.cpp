@@ -2,6 +2,7 @@
 
 #include "postProcessing/ForceCoeffs.hpp"
 #include "postProcessing/Probes.hpp"
+#include "postProcessing/SensorLayout.hpp"
 
 namespace dfdrl {
 
@@ -31,6 +32,9 @@ void registerStandardFunctionObjects(FunctionObjectRegistry& r) {
     });
     r.add("probes", [](const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx) {
         return std::make_unique<Probes>(name, d, ctx);
+    });
+    r.add("sensors", [](const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx) {
+        return std::make_unique<Sensors>(name, d, ctx);
     });
 }
 

@@ -51,12 +51,13 @@ private:
 struct FunctionObjectContext {
     std::filesystem::path outputDir; // postProcessing/<name>/<startTime>
     const PolyMesh& mesh;
+    std::filesystem::path caseDir; // for settings under constant/
 };
 
 using FunctionObjectRegistry =
     Registry<FunctionObject, const std::string&, const Dictionary&, const FunctionObjectContext&>;
 FunctionObjectRegistry& functionObjects();
-/// forceCoeffs, probes.
+/// forceCoeffs, probes, sensors.
 void registerStandardFunctionObjects(FunctionObjectRegistry& registry);
 
 } // namespace dfdrl

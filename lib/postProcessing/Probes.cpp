@@ -27,7 +27,7 @@ PointStencil PointStencil::extrapolation(const PolyMesh& mesh, Label P, const Ve
     struct Neighbour {
         Label index; // cell, or boundary face − nI
         bool onBoundary;
-        Vector wd;   // w_k d_k
+        Vector wd; // w_k d_k
     };
     std::vector<Neighbour> neighbours;
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
@@ -92,7 +92,8 @@ double PointStencil::evaluate(const VolField& field, int c) const {
     return v;
 }
 
-PointInterpolator::PointInterpolator(const PolyMesh& mesh, std::vector<Vector> points, const std::string& context)
+PointInterpolator::PointInterpolator(const PolyMesh& mesh, std::vector<Vector> points,
+                                     const std::string& context)
     : points_(std::move(points)) {
     for (std::size_t i = 0; i < points_.size(); ++i) {
         const Label c = mesh.findCell(points_[i]);

@@ -18,8 +18,8 @@ Eigen::RowVectorXd linearVector(const Vector& x) {
 }
 
 // Points near the wall, in the wake and near the channel walls.
-const std::vector<Vector> points{{0.149, 0.2, 0.005}, {0.2, 0.2505, 0.0}, {0.5, 0.11, 0.01},
-                                 {1.9, 0.4, 0.005},   {0.01, 0.01, 0.003}};
+const std::vector<Vector> points{
+    {0.149, 0.2, 0.005}, {0.2, 0.2505, 0.0}, {0.5, 0.11, 0.01}, {1.9, 0.4, 0.005}, {0.01, 0.01, 0.003}};
 
 } // namespace
 

@@ -1,0 +1,300 @@
+#include "postProcessing/SensorLayout.hpp"
+
+#include <algorithm>
+
+#include "core/TextMatch.hpp"
+#include "mesh/Azimuth.hpp"
+
+namespace dfdrl {
+
+std::string toString(SensorKind kind) {
+    return kind == SensorKind::surface ? "surface" : "field";
+}
+
+std::string toString(SensorQuantity quantity) {
+    return quantity == SensorQuantity::U ? "U" : "p";
+}
+
+namespace {
+
+SensorQuantity readQuantity(const Dictionary& d) {
+    return d.getChoiceOr("quantity", "p", {"p", "U"}) == "U" ? SensorQuantity::U : SensorQuantity::p;
+}
+
+Sensor surfaceSensor(const std::string& name, double theta, const CylinderGeometry& cylinder) {
+    return {name, pointAtPaperAzimuth(cylinder.centre, cylinder.radius(), theta), SensorKind::surface,
+            SensorQuantity::p, theta};
+}
+
+} // namespace
+
+SensorLayout SensorLayout::read(const Dictionary& d) {
+    const std::string name = d.getChoice("layout", {"L_I", "L_II", "L_III", "points"});
+    if (name == "points") {
+        const std::vector<Vector> points = d.get<std::vector<Vector>>("points");
+        if (points.empty())
+            throw d.error("points", "the list of sensor points is empty");
+        SensorLayout layout = pointLayout(points, readQuantity(d));
+        layout.positionsSource = d.location("points");
+        return layout;
+    }
+
+    CylinderGeometry cylinder;
+    cylinder.centre = d.getOr<Vector>("centre", cylinder.centre);
+    cylinder.diameter = d.getInRangeOr("diameter", cylinder.diameter, 1e-300, 1e300);
+    SensorLayout layout;
+    if (name == "L_I") {
+        layout = wakeProbeLayout(readQuantity(d), cylinder);
+    } else {
+        cylinder.wallPatches = d.getOr<std::vector<std::string>>("wallPatches", cylinder.wallPatches);
+        if (cylinder.wallPatches.empty())
+            throw d.error("wallPatches", "the list of wall patches is empty");
+        if (name == "L_II") {
+            const int n = d.get<int>("N");
+            if (n < 1)
+                throw d.error("N", fmt::format("N = {}: the layout needs at least one sensor", n));
+            layout = surfaceRingLayout(n, cylinder);
+        } else {
+            const double theta = d.get<double>("theta");
+            if (!(theta >= 0.0 && theta < 360.0)) // 360° is 0°: one name per position
+                throw d.error("theta", fmt::format("θ = {:g}° is outside [0°, 360°)", theta));
+            layout = singleSurfaceLayout(theta, cylinder);
+        }
+        layout.wallPatchesSource = d.location("wallPatches");
+    }
+    layout.positionsSource = d.location("centre");
+    return layout;
+}
+
+SensorLayout SensorLayout::readFile(const std::filesystem::path& file) {
+    const Dictionary d = Dictionary::readFile(file);
+    SensorLayout layout = read(d);
+    d.checkAllRead();
+    return layout;
+}
+
+SensorLayout wakeProbeLayout(SensorQuantity quantity, const CylinderGeometry& cylinder) {
+    std::vector<Vector> offsets; // in units of D; the order of SensorLayout.hpp
+    for (double r : {0.75, 1.0})
+        for (int k = 0; k < 36; ++k) {
+            const double phi = degreesToRadians(10.0 * k);
+            offsets.emplace_back(r * std::cos(phi), r * std::sin(phi), 0.0);
+        }
+    const auto grid = [&offsets](const std::vector<double>& xs, const std::vector<double>& ys) {
+        for (double x : xs)
+            for (double y : ys)
+                offsets.emplace_back(x, y, 0.0);
+    };
+    grid({-0.25, 0.0, 0.25, 0.5, 0.75, 1.0}, {-1.5, -1.0, 1.0, 1.5});
+    grid({0.75, 1.0}, {-0.5, 0.0, 0.5});
+    std::vector<double> wakeX, wakeY;
+    for (int i = 0; i < 7; ++i) {
+        wakeX.push_back(1.5 + 0.5 * i);
+        wakeY.push_back(-1.5 + 0.5 * i);
+    }
+    grid(wakeX, wakeY);
+
+    SensorLayout layout;
+    layout.name = "L_I";
+    layout.cylinder = cylinder;
+    std::vector<Vector> distinct;
+    for (const Vector& o : offsets) {
+        // the rings' points come from cos/sin: equal up to round-off
+        const bool seen = std::any_of(distinct.begin(), distinct.end(),
+                                      [&o](const Vector& q) { return (q - o).norm() < 1e-9; });
+        if (seen)
+            continue;
+        distinct.push_back(o);
+        const std::string name = fmt::format("probe{}", layout.sensors.size());
+        layout.sensors.push_back(
+            {name, cylinder.centre + cylinder.diameter * o, SensorKind::field, quantity});
+    }
+    DFDRL_ASSERT(layout.sensors.size() == 147);
+    return layout;
+}
+
+SensorLayout surfaceRingLayout(int n, const CylinderGeometry& cylinder) {
+    DFDRL_ASSERT(n >= 1);
+    SensorLayout layout;
+    layout.name = "L_II";
+    layout.cylinder = cylinder;
+    for (int i = 1; i <= n; ++i)
+        layout.sensors.push_back(surfaceSensor(fmt::format("surface{}", i), 360.0 * i / (n + 1), cylinder));
+    return layout;
+}
+
+SensorLayout singleSurfaceLayout(double theta, const CylinderGeometry& cylinder) {
+    DFDRL_ASSERT(theta >= 0.0 && theta < 360.0);
+    SensorLayout layout;
+    layout.name = "L_III";
+    layout.cylinder = cylinder;
+    layout.sensors.push_back(surfaceSensor("surface1", theta, cylinder));
+    return layout;
+}
+
+SensorLayout pointLayout(std::vector<Vector> points, SensorQuantity quantity) {
+    SensorLayout layout;
+    layout.name = "points";
+    for (std::size_t i = 0; i < points.size(); ++i)
+        layout.sensors.push_back({fmt::format("point{}", i), points[i], SensorKind::field, quantity});
+    return layout;
+}
+
+std::string describe(const Sensor& s) {
+    std::string text = fmt::format("{} ({:g} {:g} {:g}) {} {}", s.name, s.position.x(), s.position.y(),
+                                   s.position.z(), toString(s.kind), toString(s.quantity));
+    if (s.kind == SensorKind::surface)
+        text += fmt::format(" theta {:g}", s.theta);
+    return text;
+}
+
+namespace {
+
+struct WallFace {
+    double theta; // paper azimuth of the face centre [deg]
+    Label face;
+};
+
+/// The faces of the layout's wall patches, sorted by azimuth.
+std::vector<WallFace> wallFaces(const PolyMesh& mesh, const SensorLayout& layout) {
+    const CylinderGeometry& cylinder = layout.cylinder;
+    if (mesh.nSolutionDimensions() != 2)
+        throw InputError(layout.positionsSource, "surface sensors need a 2D mesh (one cell thick)");
+    std::vector<std::string> patchNames;
+    for (const Patch& patch : mesh.patches())
+        patchNames.push_back(patch.name);
+
+    std::vector<WallFace> faces;
+    for (const std::string& name : cylinder.wallPatches) {
+        const Label id = mesh.findPatch(name);
+        if (id < 0) {
+            const std::string close = closestMatch(name, patchNames);
+            throw InputError(layout.wallPatchesSource,
+                             fmt::format("the mesh has no patch '{}'{}; its patches are: {}", name,
+                                         close.empty() ? "" : fmt::format(" (did you mean '{}'?)", close),
+                                         fmt::join(patchNames, ", ")));
+        }
+        const Patch& patch = mesh.patches()[id];
+        for (Label f = patch.start; f < patch.end(); ++f) {
+            const Vector& x = mesh.faceCentres()[f];
+            // a polygonal wall's face centres lie just inside the circle; far off means a wrong frame
+            const double r = (x - cylinder.centre).head<2>().norm();
+            if (std::abs(r - cylinder.radius()) > 0.05 * cylinder.radius())
+                throw InputError(
+                    layout.positionsSource,
+                    fmt::format("face {} of the wall patch '{}' is {:g} from the centre ({:g} {:g}), "
+                                "not D/2 = {:g}: centre or diameter do not fit the mesh",
+                                f, name, r, cylinder.centre.x(), cylinder.centre.y(), cylinder.radius()));
+            faces.push_back({paperAzimuthOf(x, cylinder.centre), f});
+        }
+    }
+    if (faces.size() < 2)
+        throw InputError(layout.wallPatchesSource, "the wall patches have fewer than two faces");
+    std::sort(faces.begin(), faces.end(),
+              [](const WallFace& a, const WallFace& b) { return a.theta < b.theta; });
+    return faces;
+}
+
+} // namespace
+
+SensorArray::SensorArray(const PolyMesh& mesh, SensorLayout layout)
+    : mesh_(mesh), layout_(std::move(layout)), stencils_(layout_.sensors.size()),
+      cells_(layout_.sensors.size()) {
+    const std::vector<Sensor>& sensors = layout_.sensors;
+
+    std::vector<Vector> fieldPoints;
+    std::vector<std::size_t> fieldSensors;
+    bool anySurface = false;
+    for (std::size_t i = 0; i < sensors.size(); ++i) {
+        if (sensors[i].kind == SensorKind::field) {
+            fieldPoints.push_back(sensors[i].position);
+            fieldSensors.push_back(i);
+        } else {
+            anySurface = true;
+        }
+    }
+    if (!fieldPoints.empty()) {
+        const PointInterpolator interpolator(mesh, fieldPoints, layout_.positionsSource.str());
+        for (std::size_t k = 0; k < fieldSensors.size(); ++k) {
+            stencils_[fieldSensors[k]] = interpolator.stencils()[k];
+            cells_[fieldSensors[k]] = {interpolator.cells()[k]};
+        }
+    }
+
+    if (anySurface) {
+        const std::vector<WallFace> faces = wallFaces(mesh, layout_);
+        const auto byTheta = [](double theta, const WallFace& f) { return theta < f.theta; };
+        for (std::size_t i = 0; i < sensors.size(); ++i) {
+            if (sensors[i].kind != SensorKind::surface)
+                continue;
+            // the faces A, B with θ_A ≤ θ < θ_B, cyclically
+            const double theta = sensors[i].theta;
+            const auto next = std::upper_bound(faces.begin(), faces.end(), theta, byTheta);
+            const WallFace& b = next == faces.end() ? faces.front() : *next;
+            const WallFace& a = next == faces.begin() ? faces.back() : *(next - 1);
+            const double t = wrapDegrees(theta - a.theta) / wrapDegrees(b.theta - a.theta);
+            const Label cellA = mesh.owner()[a.face], cellB = mesh.owner()[b.face];
+            stencils_[i] =
+                PointStencil::blend(PointStencil::extrapolation(mesh, cellA, sensors[i].position),
+                                    PointStencil::extrapolation(mesh, cellB, sensors[i].position), t);
+            cells_[i] = {cellA, cellB};
+        }
+    }
+
+    for (const Sensor& s : sensors) {
+        if (s.quantity == SensorQuantity::U) {
+            columns_.push_back("Ux_" + s.name);
+            columns_.push_back("Uy_" + s.name);
+        } else {
+            columns_.push_back("p_" + s.name);
+        }
+    }
+}
+
+Eigen::VectorXd SensorArray::sample(const VolField& p, const VolField& U) const {
+    DFDRL_ASSERT(&p.mesh() == &mesh_ && &U.mesh() == &mesh_);
+    Eigen::VectorXd readings(nReadings());
+    Eigen::Index k = 0;
+    for (std::size_t i = 0; i < stencils_.size(); ++i) {
+        if (layout_.sensors[i].quantity == SensorQuantity::U) {
+            readings[k++] = stencils_[i].evaluate(U, 0);
+            readings[k++] = stencils_[i].evaluate(U, 1);
+        } else {
+            readings[k++] = stencils_[i].evaluate(p, 0);
+        }
+    }
+    return readings;
+}
+
+namespace {
+
+SensorLayout functionObjectLayout(const Dictionary& d, const FunctionObjectContext& ctx) {
+    if (d.has("layout"))
+        return SensorLayout::read(d);
+    return SensorLayout::readFile(ctx.caseDir / "constant" / "sensorProperties");
+}
+
+std::vector<std::string> headerLines(const SensorLayout& layout) {
+    std::vector<std::string> lines{"Sensors: layout " + layout.name};
+    for (std::size_t i = 0; i < layout.sensors.size(); ++i)
+        lines.push_back(fmt::format("Sensor {} {}", i, describe(layout.sensors[i])));
+    return lines;
+}
+
+std::vector<std::string> withTime(std::vector<std::string> columns) {
+    columns.insert(columns.begin(), "Time");
+    return columns;
+}
+
+} // namespace
+
+Sensors::Sensors(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx)
+    : FunctionObject(name), array_(ctx.mesh, functionObjectLayout(d, ctx)),
+      file_(ctx.outputDir / "sensors.dat", headerLines(array_.layout()), withTime(array_.columnNames())) {}
+
+void Sensors::execute(const FlowView& flow) {
+    const Eigen::VectorXd readings = array_.sample(flow.p, flow.U);
+    file_.writeRow(flow.time, std::vector<double>(readings.data(), readings.data() + readings.size()));
+}
+
+} // namespace dfdrl

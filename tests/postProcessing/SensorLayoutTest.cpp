@@ -1,0 +1,435 @@
+// Sensor layouts (postProcessing/SensorLayout.hpp): positions of L_I, L_II^N and L_III^θ against
+// the paper's and the peers' rules, exact readings for linear fields (surface sensors at any
+// azimuth, across the jets and the 0°/360° wrap; field sensors), sampling from several threads,
+// every bad input named by file, line and key, and the `sensors` function object's output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include "FieldTestSupport.hpp"
+#include "mesh/Azimuth.hpp"
+#include "postProcessing/SensorLayout.hpp"
+
+using namespace dfdrl;
+using dfdrl::test::coarseCylinderMesh;
+using dfdrl::test::sampledField;
+namespace fs = std::filesystem;
+
+namespace {
+
+const Vector centre{0.2, 0.2, 0.0};
+const double R = 0.05;
+
+double linearPressure(const Vector& x) {
+    return 1.0 + 2.0 * x.x() - 3.0 * x.y();
+}
+
+VolField linearP(const PolyMesh& mesh) {
+    return sampledField(mesh, "p", 1,
+                        [](const Vector& x) { return Eigen::RowVectorXd::Constant(1, linearPressure(x)); });
+}
+
+Eigen::RowVectorXd linearVelocity(const Vector& x) {
+    Eigen::RowVectorXd u(3);
+    u << 0.5 - 1.5 * x.x() + 4.0 * x.y(), -0.2 + 3.0 * x.x() + 0.5 * x.y(), 0.0;
+    return u;
+}
+
+VolField linearU(const PolyMesh& mesh) {
+    return sampledField(mesh, "U", 3, linearVelocity);
+}
+
+SensorLayout layoutFromText(const std::string& text) {
+    const Dictionary d = Dictionary::fromString(text, "sensorProperties");
+    SensorLayout layout = SensorLayout::read(d);
+    d.checkAllRead();
+    return layout;
+}
+
+/// The message of the InputError that f throws.
+std::string errorOf(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError)";
+}
+
+void expectSurfaceSensorAt(const Sensor& s, double theta) {
+    EXPECT_EQ(s.kind, SensorKind::surface);
+    EXPECT_EQ(s.quantity, SensorQuantity::p);
+    EXPECT_NEAR(s.theta, theta, 1e-12);
+    const double th = degreesToRadians(theta);
+    EXPECT_NEAR(s.position.x(), centre.x() - R * std::cos(th), 1e-15) << s.name;
+    EXPECT_NEAR(s.position.y(), centre.y() + R * std::sin(th), 1e-15) << s.name;
+    EXPECT_EQ(s.position.z(), 0.0);
+}
+
+} // namespace
+
+TEST(SensorLayout, SurfaceRingFollowsThePaperFormula) {
+    for (int n : {4, 36}) {
+        const SensorLayout layout = surfaceRingLayout(n);
+        EXPECT_EQ(layout.name, "L_II");
+        ASSERT_EQ(layout.sensors.size(), static_cast<std::size_t>(n));
+        for (int i = 1; i <= n; ++i) {
+            const Sensor& s = layout.sensors[i - 1];
+            EXPECT_EQ(s.name, "surface" + std::to_string(i));
+            expectSurfaceSensorAt(s, 360.0 * i / (n + 1));
+        }
+    }
+    // L_II^4: 72°, 144°, 216°, 288°; the front point (180°, 0.15, 0.2) is never a sensor.
+    const SensorLayout four = surfaceRingLayout(4);
+    EXPECT_NEAR(four.sensors[0].position.x(), 0.2 - 0.05 * std::cos(degreesToRadians(72.0)), 1e-15);
+    EXPECT_NEAR(four.sensors[1].theta, 144.0, 1e-12);
+}
+
+TEST(SensorLayout, SingleSurfaceSensorAtTheta) {
+    for (double theta : {0.0, 15.0, 90.0, 150.0, 180.0, 270.0, 359.5}) {
+        const SensorLayout layout = singleSurfaceLayout(theta);
+        EXPECT_EQ(layout.name, "L_III");
+        ASSERT_EQ(layout.sensors.size(), 1u);
+        EXPECT_EQ(layout.sensors[0].name, "surface1");
+        expectSurfaceSensorAt(layout.sensors[0], theta);
+    }
+    EXPECT_NEAR(singleSurfaceLayout(0.0).sensors[0].position.x(), 0.15, 1e-15);   // front
+    EXPECT_NEAR(singleSurfaceLayout(90.0).sensors[0].position.y(), 0.25, 1e-15);  // top
+    EXPECT_NEAR(singleSurfaceLayout(180.0).sensors[0].position.x(), 0.25, 1e-15); // rear
+}
+
+TEST(SensorLayout, WakeProbesAreThe147DistinctPointsOfThePeerRule) {
+    // The rule of docs (peers.md), in metres relative to the centre, all 151 entries.
+    std::vector<Vector> rule;
+    for (double r : {0.075, 0.1})
+        for (int k = 0; k < 36; ++k)
+            rule.emplace_back(r * std::cos(k * std::numbers::pi / 18.0),
+                              r * std::sin(k * std::numbers::pi / 18.0), 0.0);
+    for (double x : {-0.025, 0.0, 0.025, 0.05, 0.075, 0.1})
+        for (double y : {-0.15, -0.1, 0.1, 0.15})
+            rule.emplace_back(x, y, 0.0);
+    for (double x : {0.075, 0.1})
+        for (double y : {-0.05, 0.0, 0.05})
+            rule.emplace_back(x, y, 0.0);
+    for (int i = 0; i < 7; ++i)
+        for (int j = 0; j < 7; ++j)
+            rule.emplace_back(0.15 + 0.05 * i, -0.15 + 0.05 * j, 0.0);
+    ASSERT_EQ(rule.size(), 151u);
+
+    const SensorLayout layout = wakeProbeLayout(SensorQuantity::p);
+    EXPECT_EQ(layout.name, "L_I");
+    ASSERT_EQ(layout.sensors.size(), 147u);
+    const auto nearest = [](const std::vector<Vector>& set, const Vector& x) {
+        double d = 1e300;
+        for (const Vector& q : set)
+            d = std::min(d, (q - x).norm());
+        return d;
+    };
+    std::vector<Vector> offsets;
+    for (std::size_t i = 0; i < layout.sensors.size(); ++i) {
+        const Sensor& s = layout.sensors[i];
+        EXPECT_EQ(s.name, "probe" + std::to_string(i));
+        EXPECT_EQ(s.kind, SensorKind::field);
+        EXPECT_EQ(s.quantity, SensorQuantity::p);
+        EXPECT_TRUE(std::isnan(s.theta));
+        const Vector o = s.position - centre;
+        EXPECT_LT(nearest(rule, o), 1e-12) << s.name << " is not in the rule";
+        EXPECT_GT(nearest(offsets, o), 1e-6) << s.name << " repeats a probe";
+        offsets.push_back(o);
+    }
+    for (const Vector& q : rule)
+        EXPECT_LT(nearest(offsets, q), 1e-12) << "rule point (" << q.transpose() << ") missing";
+    // The documented order: the inner ring first, from +x counter-clockwise; the wake grid last.
+    EXPECT_NEAR(layout.sensors[0].position.x(), 0.275, 1e-15);
+    EXPECT_NEAR(layout.sensors[9].position.y(), 0.275, 1e-15);
+    EXPECT_NEAR((layout.sensors[36].position - centre).norm(), 0.1, 1e-15);
+    EXPECT_NEAR(layout.sensors[146].position.x(), 0.65, 1e-15);
+    EXPECT_NEAR(layout.sensors[146].position.y(), 0.35, 1e-15);
+}
+
+TEST(SensorLayout, CentreAndDiameterPlaceAndScaleTheLayouts) {
+    const SensorLayout wake = layoutFromText("layout: L_I\ncentre: [1, 2]\ndiameter: 1\nquantity: U\n");
+    ASSERT_EQ(wake.sensors.size(), 147u);
+    EXPECT_EQ(wake.sensors[0].quantity, SensorQuantity::U);
+    EXPECT_NEAR(wake.sensors[0].position.x(), 1.75, 1e-15);
+    EXPECT_NEAR(wake.sensors[146].position.x(), 5.5, 1e-15);
+    EXPECT_NEAR(wake.sensors[146].position.y(), 3.5, 1e-15);
+
+    const SensorLayout ring = layoutFromText("layout: L_II\nN: 2\ncentre: [1, 2, 0.5]\ndiameter: 2\n");
+    EXPECT_NEAR(ring.sensors[0].position.x(), 1.0 - std::cos(degreesToRadians(120.0)), 1e-15);
+    EXPECT_NEAR(ring.sensors[0].position.y(), 2.0 + std::sin(degreesToRadians(120.0)), 1e-15);
+    EXPECT_EQ(ring.sensors[0].position.z(), 0.5);
+}
+
+TEST(SensorLayout, ReadsTheDocumentedExamples) {
+    // The examples of SensorLayout.hpp and docs/case-format.md.
+    const SensorLayout ring = layoutFromText(
+        "layout: L_II\nN: 8\ncentre: [0.2, 0.2, 0]\ndiameter: 0.1\nwallPatches: [cylinder, jet1, jet2]\n");
+    EXPECT_EQ(ring.name, "L_II");
+    EXPECT_EQ(ring.sensors.size(), 8u);
+    EXPECT_EQ(ring.cylinder.wallPatches, (std::vector<std::string>{"cylinder", "jet1", "jet2"}));
+    EXPECT_EQ(ring.wallPatchesSource.line, 5);
+    EXPECT_EQ(ring.positionsSource.line, 3);
+
+    const SensorLayout single = layoutFromText("layout: L_III\ntheta: 150\n");
+    ASSERT_EQ(single.sensors.size(), 1u);
+    EXPECT_EQ(single.sensors[0].theta, 150.0);
+
+    const SensorLayout wake = layoutFromText("layout: L_I\nquantity: U\n");
+    EXPECT_EQ(wake.sensors.size(), 147u);
+    EXPECT_EQ(wake.sensors[5].quantity, SensorQuantity::U);
+
+    const SensorLayout points = layoutFromText("layout: points\npoints: [[0.3, 0.2, 0], [0.4, 0.2, 0]]\n");
+    EXPECT_EQ(points.name, "points");
+    ASSERT_EQ(points.sensors.size(), 2u);
+    EXPECT_EQ(points.sensors[1].name, "point1");
+    EXPECT_EQ(points.sensors[1].position, Vector(0.4, 0.2, 0.0));
+    EXPECT_EQ(points.sensors[1].quantity, SensorQuantity::p);
+    EXPECT_EQ(points.positionsSource.key, "points");
+}
+
+TEST(SensorArray, SurfacePressureIsExactForALinearField) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const VolField p = linearP(mesh);
+    const VolField U = linearU(mesh);
+    // On the plain wall, on the jet arcs (85°–95°, 265°–275°) and their ends, and across 0°/360°.
+    const std::vector<double> thetas{0.0,   0.01,  1.3,   7.0,   45.0,  85.0,  87.2,  90.0,  95.0,
+                                     150.0, 180.0, 265.0, 271.3, 275.5, 330.0, 359.5, 359.99};
+    for (double theta : thetas) {
+        const SensorArray sensors(mesh, singleSurfaceLayout(theta));
+        const Eigen::VectorXd s = sensors.sample(p, U);
+        ASSERT_EQ(s.size(), 1);
+        const double exact = linearPressure(pointAtPaperAzimuth(centre, R, theta));
+        EXPECT_NEAR(s[0], exact, 1e-12 * std::abs(exact)) << "theta " << theta;
+        const std::vector<Label>& cells = sensors.cellsOf(0);
+        ASSERT_EQ(cells.size(), 2u);
+        EXPECT_NE(cells[0], cells[1]) << "theta " << theta;
+        // the two wall cells lie on either side of the sensor (a face centre may be at it)
+        const auto signedDegrees = [](double d) {
+            d = wrapDegrees(d);
+            return d > 180.0 ? d - 360.0 : d;
+        };
+        const double before = signedDegrees(theta - paperAzimuthOf(mesh.cellCentres()[cells[0]], centre));
+        const double after = signedDegrees(paperAzimuthOf(mesh.cellCentres()[cells[1]], centre) - theta);
+        EXPECT_GT(before, -1e-9) << "theta " << theta;
+        EXPECT_GT(after, -1e-9) << "theta " << theta;
+        EXPECT_LT(before + after, 5.0) << "theta " << theta; // neighbouring faces (3.3° apart)
+    }
+    // The whole ring at once: one reading per sensor, in order.
+    const SensorArray ring(mesh, surfaceRingLayout(36));
+    const Eigen::VectorXd s = ring.sample(p, U);
+    ASSERT_EQ(s.size(), 36);
+    ASSERT_EQ(ring.columnNames().size(), 36u);
+    EXPECT_EQ(ring.columnNames()[0], "p_surface1");
+    for (int i = 0; i < 36; ++i)
+        EXPECT_NEAR(s[i], linearPressure(ring.sensors()[i].position), 1e-12) << i;
+}
+
+TEST(SensorArray, SurfacePressureHasNoJumpsBetweenFaces) {
+    // p = cos φ (φ the math angle about the centre) is not linear.  Snapping to a cell would
+    // jump by ≈ 0.03 where the nearest face changes (every 3.3° on this mesh); the readings
+    // follow the field instead, in steps of ≤ 0.1° · sin φ · π/180 < 1e-3.
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const VolField p = sampledField(mesh, "p", 1, [](const Vector& x) {
+        return Eigen::RowVectorXd::Constant(1, std::cos(std::atan2(x.y() - 0.2, x.x() - 0.2)));
+    });
+    const VolField U = linearU(mesh);
+    double previous = SensorArray(mesh, singleSurfaceLayout(20.0)).sample(p, U)[0];
+    for (int k = 1; k <= 100; ++k) {
+        const double theta = 20.0 + 0.1 * k;
+        const double now = SensorArray(mesh, singleSurfaceLayout(theta)).sample(p, U)[0];
+        EXPECT_LT(std::abs(now - previous), 1.2e-3) << "theta " << theta;
+        EXPECT_NEAR(now, std::cos(degreesToRadians(180.0 - theta)), 2e-3) << "theta " << theta;
+        previous = now;
+    }
+}
+
+TEST(SensorArray, FieldSensorsAreExactForLinearFields) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const VolField p = linearP(mesh);
+    const VolField U = linearU(mesh);
+
+    const SensorArray velocity(mesh, wakeProbeLayout(SensorQuantity::U));
+    const Eigen::VectorXd u = velocity.sample(p, U);
+    ASSERT_EQ(u.size(), 2 * 147);
+    EXPECT_EQ(velocity.columnNames()[0], "Ux_probe0");
+    EXPECT_EQ(velocity.columnNames()[1], "Uy_probe0");
+    EXPECT_EQ(velocity.columnNames()[293], "Uy_probe146");
+    for (int i = 0; i < 147; ++i) {
+        const Eigen::RowVectorXd exact = linearVelocity(velocity.sensors()[i].position);
+        EXPECT_NEAR(u[2 * i], exact[0], 1e-12) << i;
+        EXPECT_NEAR(u[2 * i + 1], exact[1], 1e-12) << i;
+        ASSERT_EQ(velocity.cellsOf(i).size(), 1u);
+        EXPECT_TRUE(mesh.pointInCell(velocity.sensors()[i].position, velocity.cellsOf(i)[0]));
+    }
+
+    const SensorArray pressure(mesh, pointLayout({{0.3, 0.2, 0.005}, {1.0, 0.1, 0.0}}, SensorQuantity::p));
+    const Eigen::VectorXd s = pressure.sample(p, U);
+    ASSERT_EQ(s.size(), 2);
+    EXPECT_NEAR(s[0], linearPressure({0.3, 0.2, 0.0}), 1e-12);
+    EXPECT_NEAR(s[1], linearPressure({1.0, 0.1, 0.0}), 1e-12);
+    EXPECT_EQ(pressure.columnNames()[1], "p_point1");
+}
+
+TEST(SensorArray, SeveralThreadsSampleSideBySide) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const VolField p = linearP(mesh);
+    const VolField U = linearU(mesh);
+    const SensorArray sensors(mesh, surfaceRingLayout(24));
+    const Eigen::VectorXd serial = sensors.sample(p, U);
+    std::vector<Eigen::VectorXd> results(4);
+    std::vector<std::thread> threads;
+    for (auto& r : results)
+        threads.emplace_back([&sensors, &p, &U, &r] {
+            for (int k = 0; k < 200; ++k)
+                r = sensors.sample(p, U);
+        });
+    for (auto& t : threads)
+        t.join();
+    for (const auto& r : results)
+        EXPECT_EQ(r, serial);
+}
+
+TEST(SensorLayoutInputErrors, UnknownLayoutSuggestsTheClosest) {
+    const std::string e = errorOf([] { layoutFromText("layout: L_2\nN: 4\n"); });
+    EXPECT_NE(e.find("sensorProperties:1:layout: unknown value 'L_2' (did you mean 'L_I"), std::string::npos)
+        << e;
+    EXPECT_NE(e.find("L_I, L_II, L_III, points"), std::string::npos) << e;
+}
+
+TEST(SensorLayoutInputErrors, ThetaOutsideZeroTo360) {
+    for (const char* theta : {"360", "-0.5", "400"}) {
+        const std::string e =
+            errorOf([theta] { layoutFromText(std::string("layout: L_III\ntheta: ") + theta + "\n"); });
+        EXPECT_NE(e.find("sensorProperties:2:theta: θ = "), std::string::npos) << e;
+        EXPECT_NE(e.find("° is outside [0°, 360°)"), std::string::npos) << e;
+    }
+    const std::string missing = errorOf([] { layoutFromText("layout: L_III\n"); });
+    EXPECT_NE(missing.find("sensorProperties:1:theta: required key 'theta' is missing"), std::string::npos)
+        << missing;
+}
+
+TEST(SensorLayoutInputErrors, NBelowOne) {
+    const std::string e = errorOf([] { layoutFromText("layout: L_II\nN: 0\n"); });
+    EXPECT_NE(e.find("sensorProperties:2:N: N = 0: the layout needs at least one sensor"), std::string::npos)
+        << e;
+}
+
+TEST(SensorLayoutInputErrors, KeyTheLayoutDoesNotUse) {
+    const std::string e = errorOf([] { layoutFromText("layout: L_III\ntheta: 90\nN: 4\n"); });
+    EXPECT_NE(e.find("sensorProperties:3:N: unknown key 'N'"), std::string::npos) << e;
+    const std::string q = errorOf([] { layoutFromText("layout: L_II\nN: 4\nquantity: U\n"); });
+    EXPECT_NE(q.find("sensorProperties:3:quantity: unknown key 'quantity'"), std::string::npos) << q;
+    const std::string w = errorOf([] { layoutFromText("layout: L_I\nwallPatches: [cylinder]\n"); });
+    EXPECT_NE(w.find("sensorProperties:2:wallPatches: unknown key 'wallPatches'"), std::string::npos) << w;
+}
+
+TEST(SensorLayoutInputErrors, PointOutsideTheMeshNamesItsIndex) {
+    const SensorLayout layout =
+        layoutFromText("layout: points\npoints:\n  - [0.3, 0.2, 0]\n  - [0.2, 0.21, 0]\n");
+    const std::string e = errorOf([&layout] { SensorArray(coarseCylinderMesh(), layout); });
+    EXPECT_EQ(e, "sensorProperties:2:points: point 1 (0.2 0.21 0) is outside the mesh");
+    // L_I about a centre that puts probes beyond the channel's end
+    const SensorLayout wake = layoutFromText("layout: L_I\ncentre: [2.0, 0.2, 0]\n");
+    const std::string w = errorOf([&wake] { SensorArray(coarseCylinderMesh(), wake); });
+    EXPECT_NE(w.find("sensorProperties:2:centre: point "), std::string::npos) << w;
+    EXPECT_NE(w.find("is outside the mesh"), std::string::npos) << w;
+}
+
+TEST(SensorLayoutInputErrors, WallPatchTheMeshLacks) {
+    const SensorLayout layout = layoutFromText("layout: L_II\nN: 4\nwallPatches: [cylinder, jet1, jet3]\n");
+    const std::string e = errorOf([&layout] { SensorArray(coarseCylinderMesh(), layout); });
+    EXPECT_NE(
+        e.find("sensorProperties:3:wallPatches: the mesh has no patch 'jet3' (did you mean 'jet1'?); its "
+               "patches are: inlet, outlet, walls, cylinder, jet1, jet2, frontAndBack"),
+        std::string::npos)
+        << e;
+}
+
+TEST(SensorLayoutInputErrors, CentreOrDiameterThatDoNotFitTheWall) {
+    const SensorLayout layout = layoutFromText("layout: L_III\ntheta: 90\ndiameter: 0.12\n");
+    const std::string e = errorOf([&layout] { SensorArray(coarseCylinderMesh(), layout); });
+    EXPECT_NE(e.find("sensorProperties:1:centre: face "), std::string::npos) << e;
+    EXPECT_NE(e.find("not D/2 = 0.06: centre or diameter do not fit the mesh"), std::string::npos) << e;
+}
+
+TEST(SensorLayoutInputErrors, EmptyLists) {
+    const std::string p = errorOf([] { layoutFromText("layout: points\npoints: []\n"); });
+    EXPECT_NE(p.find("sensorProperties:2:points: the list of sensor points is empty"), std::string::npos)
+        << p;
+    const std::string w = errorOf([] { layoutFromText("layout: L_III\ntheta: 9\nwallPatches: []\n"); });
+    EXPECT_NE(w.find("sensorProperties:3:wallPatches: the list of wall patches is empty"), std::string::npos)
+        << w;
+}
+
+TEST(SensorsFunctionObject, WritesOneRowPerExecuteWithTheLayoutInTheHeader) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const fs::path caseDir = fs::temp_directory_path() / "dfdrl_sensorsFunctionObject";
+    fs::remove_all(caseDir);
+    fs::create_directories(caseDir / "constant");
+    std::ofstream(caseDir / "constant/sensorProperties") << "layout: L_II\nN: 4\n";
+
+    const VolField p = linearP(mesh);
+    const VolField U = linearU(mesh);
+    const Dictionary fromFile = Dictionary::fromString("type: sensors\n", "controlDict");
+    const Dictionary inlineLayout =
+        Dictionary::fromString("type: sensors\nlayout: L_III\ntheta: 90\n", "controlDict");
+    for (const Dictionary* d : {&fromFile, &inlineLayout}) {
+        const fs::path out = caseDir / "postProcessing/sensors/0";
+        const FunctionObjectContext ctx{out, mesh, caseDir};
+        d->get<std::string>("type");
+        {
+            const std::unique_ptr<FunctionObject> f =
+                functionObjects().create("sensors", d->location("type"), "sensors", *d, ctx);
+            d->checkAllRead();
+            f->execute(FlowView{mesh, U, p, 0.0, 1e-3});
+            f->execute(FlowView{mesh, U, p, 0.5, 1e-3});
+        }
+        std::ifstream in(out / "sensors.dat");
+        std::vector<std::string> header;
+        std::vector<std::vector<double>> rows;
+        for (std::string line; std::getline(in, line);) {
+            if (line.rfind("# ", 0) == 0) {
+                header.push_back(line.substr(2));
+                continue;
+            }
+            std::istringstream row(line);
+            rows.emplace_back();
+            for (double v; row >> v;)
+                rows.back().push_back(v);
+        }
+        const std::size_t n = d == &fromFile ? 4 : 1;
+        ASSERT_EQ(header.size(), n + 2);
+        EXPECT_EQ(header[0], d == &fromFile ? "Sensors: layout L_II" : "Sensors: layout L_III");
+        EXPECT_EQ(header[1].rfind("Sensor 0 surface1 (", 0), 0u) << header[1];
+        EXPECT_NE(header[1].find(") surface p theta "), std::string::npos) << header[1];
+        EXPECT_EQ(header.back(), d == &fromFile ? "Time\tp_surface1\tp_surface2\tp_surface3\tp_surface4"
+                                                : "Time\tp_surface1");
+        ASSERT_EQ(rows.size(), 2u);
+        EXPECT_EQ(rows[1][0], 0.5);
+        ASSERT_EQ(rows[1].size(), n + 1);
+        const double theta = d == &fromFile ? 72.0 : 90.0;
+        EXPECT_NEAR(rows[1][1], linearPressure(pointAtPaperAzimuth(centre, R, theta)), 1e-9);
+    }
+    fs::remove_all(caseDir);
+}
+
+TEST(SensorsFunctionObject, MissingSensorPropertiesIsAnError) {
+    const fs::path caseDir = fs::temp_directory_path() / "dfdrl_sensorsNoProperties";
+    fs::remove_all(caseDir);
+    fs::create_directories(caseDir / "constant");
+    const Dictionary d = Dictionary::fromString("type: sensors\n", "controlDict");
+    const FunctionObjectContext ctx{caseDir / "postProcessing/sensors/0", coarseCylinderMesh(), caseDir};
+    try {
+        functionObjects().create("sensors", d.location("type"), "sensors", d, ctx);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("constant/sensorProperties"), std::string::npos) << e.what();
+    }
+    fs::remove_all(caseDir);
+}
