@@ -44,4 +44,15 @@ inline void substituteInFile(const std::filesystem::path& f, const std::string& 
     std::ofstream(f) << text;
 }
 
+/// A copy of the Re100 tutorial in the temporary folder, meshed with the coarse preset by
+/// cylinderMesh, whose result goes to `mesher`.
+inline std::filesystem::path coarseTutorialCopy(const std::string& name, RunResult& mesher) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dfdrl_" + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::copy(re100Tutorial, dir, std::filesystem::copy_options::recursive);
+    substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: coarse");
+    mesher = run((binDir / "cylinderMesh").string() + " -case " + dir.string());
+    return dir;
+}
+
 } // namespace dfdrl::test

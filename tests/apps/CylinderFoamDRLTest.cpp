@@ -19,14 +19,11 @@ namespace {
 
 /// A coarse copy of the tutorial, meshed, ending at endTime.
 fs::path coarseCase(const std::string& name, const std::string& endTime, const std::string& writeInterval) {
-    const fs::path dir = fs::temp_directory_path() / ("dfdrl_" + name);
-    fs::remove_all(dir);
-    fs::copy(re100Tutorial, dir, fs::copy_options::recursive);
-    substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: coarse");
+    RunResult mesher;
+    const fs::path dir = coarseTutorialCopy(name, mesher);
+    EXPECT_EQ(mesher.status, 0) << mesher.output;
     substituteInFile(dir / "system/controlDict", "endTime: 8", "endTime: " + endTime);
     substituteInFile(dir / "system/controlDict", "writeInterval: 1 ", "writeInterval: " + writeInterval + " ");
-    const RunResult mesh = run((binDir / "cylinderMesh").string() + " -case " + dir.string());
-    EXPECT_EQ(mesh.status, 0) << mesh.output;
     return dir;
 }
 
