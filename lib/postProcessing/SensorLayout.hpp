@@ -14,10 +14,11 @@
 //            (0.75, 0), (1, 0) in 4 are on the rings, so the 151 entries give 147 probes.
 //   L_II^N   N surface sensors, θ_i = 360° i/(N + 1), i = 1..N: evenly spaced with the front
 //            point θ = 0 left out.  Named surface1 … surfaceN after i.
-//   L_III^θ  one surface sensor at θ.
+//   L_III^θ  one surface sensor at θ, named surface1.
 //   points   field sensors at given points (absolute coordinates), sampling p or U.
 // θ is the paper's azimuth (0° at the front stagnation point, clockwise, 90° at the top;
-// mesh/Azimuth.hpp).  Field sensors are named probe0 … (L_I) or point0 … (points).
+// mesh/Azimuth.hpp).  Surface sensors read p.  Field sensors are named probe0 … (L_I) or
+// point0 … (points).
 //
 // A surface sensor sits on the circle r = D/2 and reads the wall pressure there, without
 // snapping to a cell: the wall faces of `wallPatches`, ordered by the azimuth θ_f of their
