@@ -101,7 +101,7 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
                 functions->ignore(name);
                 continue;
             }
-            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, &flow_->U()};
+            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, case_.root(), &flow_->U()};
             functions_.push_back(functionObjects().create(type, fd.location("type"), name, fd, ctx));
             if (auto* fc = dynamic_cast<ForceCoeffs*>(functions_.back().get()); fc && !forces_) {
                 forces_ = fc;

@@ -51,13 +51,14 @@ private:
 struct FunctionObjectContext {
     std::filesystem::path outputDir; // postProcessing/<name>/<startTime>
     const PolyMesh& mesh;
+    std::filesystem::path caseDir; // for settings under constant/
     const VolField* U = nullptr;     // the velocity, whose conditions (e.g. jets) a function may report on
 };
 
 using FunctionObjectRegistry =
     Registry<FunctionObject, const std::string&, const Dictionary&, const FunctionObjectContext&>;
 FunctionObjectRegistry& functionObjects();
-/// forceCoeffs, probes.
+/// forceCoeffs, probes, sensors.
 void registerStandardFunctionObjects(FunctionObjectRegistry& registry);
 
 } // namespace dfdrl
