@@ -1,13 +1,9 @@
 # Modules and their one-way dependencies (see docs/architecture.md).  Each module is an
 # OBJECT library; `dfdrl` is the one shared library that applications and tests link.
 # tests/layering checks that no source includes a module it does not list here.
-set(DFDRL_EXCLUDE_MODULES "" CACHE STRING "Modules to leave out of the build (for partial builds, e.g. rl)")
 
 function(dfdrl_module name)
   cmake_parse_arguments(M "" "" "DEPENDS;EXTERNAL" ${ARGN})
-  if(name IN_LIST DFDRL_EXCLUDE_MODULES)
-    return()
-  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   set_property(GLOBAL PROPERTY DFDRL_DEPS_${name} ${M_DEPENDS})
   if(NOT sources) # a module still being written: header-only or empty

@@ -50,6 +50,7 @@ inline std::filesystem::path coarseTutorialCopy(const std::string& name, RunResu
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dfdrl_" + name);
     std::filesystem::remove_all(dir);
     std::filesystem::copy(re100Tutorial, dir, std::filesystem::copy_options::recursive);
+    run((dir / "Allclean").string()); // the tutorial may have been run in place
     substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: coarse");
     mesher = run((binDir / "cylinderMesh").string() + " -case " + dir.string());
     return dir;

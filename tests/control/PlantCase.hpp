@@ -2,7 +2,8 @@
 // A coarse copy of the Re100 tutorial (4 509 cells) for the plant tests; developedCase() also
 // runs it uncontrolled to t = 4 (≈ 3 shedding periods), once for all test processes of this
 // build (ctest runs each test in its own process, several at a time): the result is kept in
-// the build tree, guarded by a file lock, and redone when the applications are rebuilt.
+// the build tree, guarded by a file lock, and redone when the applications are rebuilt or
+// the tutorial changes.
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -14,15 +15,10 @@
 
 namespace dfdrl::test {
 
+/// A coarse meshed copy of the tutorial, named per process (ctest runs tests side by side).
 inline std::filesystem::path copyOfCoarseTutorial(const std::string& name) {
-    namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("dfdrl_plant_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::copy(re100Tutorial, dir, fs::copy_options::recursive);
-    for (const char* f : {"log.cylinderMesh", "log.cylinderFoamDRL"})
-        fs::remove(dir / f);
-    substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: coarse");
-    const RunResult mesh = run((binDir / "cylinderMesh").string() + " -case " + dir.string());
+    RunResult mesh;
+    const std::filesystem::path dir = coarseTutorialCopy("plant_" + name + "_" + std::to_string(::getpid()), mesh);
     if (mesh.status != 0)
         throw std::runtime_error("cylinderMesh failed:\n" + mesh.output);
     return dir;
@@ -38,8 +34,10 @@ inline const std::filesystem::path& developedCase() {
         const int lock = ::open((d.parent_path() / "developed.lock").c_str(), O_CREAT | O_RDWR, 0644);
         if (lock < 0 || ::flock(lock, LOCK_EX) != 0)
             throw std::runtime_error("cannot lock " + d.parent_path().string());
-        const auto built = std::max(fs::last_write_time(binDir / "cylinderFoamDRL"),
-                                    fs::last_write_time(binDir / "cylinderMesh"));
+        auto built = std::max(fs::last_write_time(binDir / "cylinderFoamDRL"),
+                              fs::last_write_time(binDir / "cylinderMesh"));
+        for (const auto& entry : fs::recursive_directory_iterator(re100Tutorial))
+            built = std::max(built, entry.last_write_time());
         if (!fs::exists(marker) || fs::last_write_time(marker) < built) {
             const fs::path fresh = copyOfCoarseTutorial("developing");
             substituteInFile(fresh / "system/controlDict", "endTime: 8", "endTime: 4");

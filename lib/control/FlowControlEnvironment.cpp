@@ -1,0 +1,130 @@
+#include "control/FlowControlEnvironment.hpp"
+
+namespace dfdrl {
+
+EnvironmentSettings EnvironmentSettings::read(const Dictionary& d) {
+    EnvironmentSettings s;
+    if (d.has("initialTime"))
+        s.initialTime = d.getInRange("initialTime", 0.0, 1e300);
+    s.actionsPerEpisode = d.getOr<int>("actionsPerEpisode", s.actionsPerEpisode);
+    if (s.actionsPerEpisode < 1)
+        throw d.error("actionsPerEpisode", "must be at least 1");
+    s.liftWeight = d.getInRangeOr("liftWeight", s.liftWeight, 0.0, 1e300);
+    s.baselineWindow = d.getInRangeOr("baselineWindow", s.baselineWindow, 1e-300, 1e300);
+    return s;
+}
+
+std::pair<EnvironmentSettings, ActuationSettings> readEnvironmentProperties(const std::filesystem::path& caseDir) {
+    const Dictionary d = Dictionary::readFile(CaseDirectory(caseDir).constant("controlProperties"));
+    d.ignore("controller");
+    std::pair<EnvironmentSettings, ActuationSettings> s;
+    if (const auto env = d.optionalSubDict("environment"))
+        s.first = EnvironmentSettings::read(*env);
+    if (const auto act = d.optionalSubDict("actuation"))
+        s.second = ActuationSettings::read(*act);
+    else
+        s.second.signalLocation = s.second.intervalLocation = d.location();
+    d.checkAllRead();
+    return s;
+}
+
+namespace {
+
+FlowCaseOptions environmentOptions(const std::filesystem::path& caseDir, const EnvironmentSettings& s) {
+    FlowCaseOptions o;
+    o.startTime = s.initialTime ? *s.initialTime : CaseDirectory(caseDir).latestTime();
+    o.functionObjects = false;
+    return o;
+}
+
+} // namespace
+
+FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& caseDir)
+    : FlowControlEnvironment(caseDir, readEnvironmentProperties(caseDir)) {}
+
+FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& caseDir, const EnvironmentSettings& settings,
+                                               const ActuationSettings& actuation)
+    : settings_(settings), actuation_(actuation), case_(caseDir, environmentOptions(caseDir, settings)),
+      actuator_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.flow().deltaT())),
+      sensors_(case_.mesh(), SensorLayout::readFile(case_.caseDir().constant("sensorProperties"))) {
+    if (!case_.forceSettings())
+        throw InputError(fmt::format("{}: the environment needs a forceCoeffs function (its reward is the drag)",
+                                     case_.caseDir().system("controlDict").string()));
+    const auto& [forceName, forceSettings] = *case_.forceSettings();
+    forceSettings_ = forceSettings;
+    for (const std::string& name : forceSettings_.patches) {
+        const Label id = case_.mesh().findPatch(name);
+        if (id < 0)
+            throw InputError(fmt::format("function '{}': the mesh has no patch '{}'", forceName, name));
+        forcePatches_.push_back(id);
+    }
+    initial_ = case_.flow().saveState();
+    initialAmplitude_ = actuator_.amplitude();
+    reward_.liftWeight = settings_.liftWeight;
+    reward_.baselineCd = dfdrl::baselineDrag(ForceHistory::readFunctionObject(case_.caseDir().root(), forceName),
+                                             initial_.time - settings_.baselineWindow, initial_.time);
+}
+
+Eigen::VectorXd FlowControlEnvironment::actionScale() const {
+    return Eigen::VectorXd::Constant(1, actuator_.settings().maxAmplitude);
+}
+
+ForceCoefficients FlowControlEnvironment::forces() const {
+    const IncompressibleFlow& flow = case_.flow();
+    const FlowView view{case_.mesh(), flow.U(), flow.p(), flow.time(), flow.settings().nu};
+    return computeForceCoefficients(view, forcePatches_, forceSettings_);
+}
+
+Eigen::VectorXd FlowControlEnvironment::observe() const {
+    return sensors_.sample(case_.flow().p(), case_.flow().U());
+}
+
+Eigen::VectorXd FlowControlEnvironment::resetEpisode(std::optional<std::uint64_t>) {
+    // The plant is deterministic: the seed has nothing to draw.
+    actuator_.reset(initialAmplitude_);
+    case_.flow().restoreState(initial_);
+    actions_ = 0;
+    return observe();
+}
+
+rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& action) {
+    actuator_.setAction(action[0]);
+    cd_.clear();
+    cl_.clear();
+    for (int k = 0; k < stepsPerAction_; ++k) {
+        actuator_.advance();
+        case_.flow().advance();
+        const ForceCoefficients c = forces();
+        cd_.push_back(c.Cd);
+        cl_.push_back(c.Cl);
+    }
+    ++actions_;
+    rl::StepResult r;
+    r.observation = observe();
+    r.reward = dragReward(reward_, cd_, cl_);
+    r.truncated = actions_ >= settings_.actionsPerEpisode;
+    const double n = static_cast<double>(cd_.size());
+    double cd = 0, cl = 0;
+    for (std::size_t i = 0; i < cd_.size(); ++i) {
+        cd += cd_[i] / n;
+        cl += cl_[i] / n;
+    }
+    r.info = {{"Cd", cd},
+              {"Cl", cl},
+              {"Qstar", actuator_.normalisedFlowRate(forceSettings_.magUInf, forceSettings_.lRef)},
+              {"amplitude", actuator_.amplitude()},
+              {"time", case_.flow().time()}};
+    return r;
+}
+
+std::vector<std::string> FlowControlEnvironment::describe() const {
+    return {fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
+                        settings_.actionsPerEpisode, stepsPerAction_),
+            fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|",
+                        reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time,
+                        reward_.liftWeight),
+            fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings()),
+            fmt::format("actuation   : |a| <= {:g}, smoothing {:g}", actuation_.maxAmplitude, actuation_.smoothing)};
+}
+
+} // namespace dfdrl

@@ -1,0 +1,98 @@
+#pragma once
+// The cylinder as an RL environment (paper §2.1, §3.2–3.3), in the shape of Gymnasium's Env
+// (rl/Environment.hpp):
+//
+//   FlowControlEnvironment env(caseDir);
+//   Eigen::VectorXd s = env.reset();               // the stored developed flow, bit for bit
+//   rl::StepResult r = env.step(a);                // a in [−1, 1]: jet amplitude a · maxAmplitude
+//   // r.observation: the sensor readings at the end of the action period
+//   // r.reward: C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T| over that period (control/Reward.hpp)
+//   // r.info: Cd, Cl (period means), Qstar (jet1, at the end), amplitude, time
+//   // r.truncated after actionsPerEpisode actions
+//
+// The case is a normal case folder: mesh, fields, a stored uncontrolled state (a time folder
+// written by cylinderFoamDRL) and its force history, constant/sensorProperties (the layout,
+// postProcessing/SensorLayout.hpp) and constant/controlProperties with `actuation`
+// (control/JetActuator.hpp) and
+//
+//   environment:
+//     initialTime: 20          # the stored developed state to reset to (default: latest time)
+//     actionsPerEpisode: 100
+//     liftWeight: 0.1          # w of the reward
+//     baselineWindow: 2        # C_D,baseline: mean C_D of the stored run over whole lift
+//                              # periods in [initialTime − window, initialTime]
+//
+// The environment writes nothing into the case: its function objects are off, and the forces
+// for the reward are computed from controlDict's forceCoeffs settings.  Every environment owns
+// its flow, jets and sensors, so several can step side by side in threads.
+#include <filesystem>
+#include <optional>
+
+#include "control/FlowCase.hpp"
+#include "control/JetActuator.hpp"
+#include "control/Reward.hpp"
+#include "postProcessing/SensorLayout.hpp"
+#include "rl/Environment.hpp"
+
+namespace dfdrl {
+
+struct EnvironmentSettings {
+    std::optional<double> initialTime; // none: the case's latest time
+    int actionsPerEpisode = 100;
+    double liftWeight = 0.1;
+    double baselineWindow = 2.0;
+
+    static EnvironmentSettings read(const Dictionary& d);
+};
+
+/// The `actuation` and `environment` entries of the case's constant/controlProperties (both
+/// optional; `controller` is cylinderFoamDRL's and ignored).
+std::pair<EnvironmentSettings, ActuationSettings> readEnvironmentProperties(const std::filesystem::path& caseDir);
+
+class FlowControlEnvironment : public rl::Environment {
+public:
+    /// Reads the case (see above); errors name file:line:key.
+    explicit FlowControlEnvironment(const std::filesystem::path& caseDir);
+    /// The same, with the two settings already read (from constant/controlProperties).
+    FlowControlEnvironment(const std::filesystem::path& caseDir, const EnvironmentSettings& settings,
+                           const ActuationSettings& actuation);
+
+    int observationSize() const override { return static_cast<int>(sensors_.nReadings()); }
+    int actionSize() const override { return 1; }
+    Eigen::VectorXd actionScale() const override;
+
+    const EnvironmentSettings& settings() const { return settings_; }
+    const ActuationSettings& actuation() const { return actuator_.settings(); }
+    int stepsPerAction() const { return stepsPerAction_; }
+    double baselineDrag() const { return reward_.baselineCd; }
+    double initialTime() const { return initial_.time; }
+    const SensorArray& sensors() const { return sensors_; }
+    const FlowCase& flowCase() const { return case_; }
+    /// One line each, for banners.
+    std::vector<std::string> describe() const;
+
+private:
+    FlowControlEnvironment(const std::filesystem::path& caseDir,
+                           const std::pair<EnvironmentSettings, ActuationSettings>& settings)
+        : FlowControlEnvironment(caseDir, settings.first, settings.second) {}
+    Eigen::VectorXd resetEpisode(std::optional<std::uint64_t> seed) override;
+    rl::StepResult stepPhysical(const Eigen::VectorXd& action) override;
+    ForceCoefficients forces() const;
+    Eigen::VectorXd observe() const;
+
+    EnvironmentSettings settings_;
+    ActuationSettings actuation_;
+    FlowCase case_;
+    JetActuator actuator_;
+    int stepsPerAction_;
+    SensorArray sensors_;
+    ForceCoeffsSettings forceSettings_;
+    std::vector<Label> forcePatches_;
+    RewardSettings reward_;
+    FlowState initial_;
+    double initialAmplitude_ = 0.0;
+    int actions_ = 0;
+    std::vector<double> cd_, cl_; // the current action period's samples
+};
+
+} // namespace dfdrl
