@@ -1,6 +1,8 @@
 #include "rl/StateLifter.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace dfdrl::rl {
 
@@ -12,14 +14,31 @@ StateLifterSettings StateLifterSettings::vanilla() {
 }
 
 StateLifter::StateLifter(int nSensors, int nActions, const StateLifterSettings& settings)
-    : settings_(settings), nActions_(nActions), sensors_(Eigen::MatrixXd::Zero(settings.history, nSensors)),
-      actions_(Eigen::MatrixXd::Zero(settings.history, nActions)), mean_(Eigen::VectorXd::Zero(nSensors)),
-      m2_(Eigen::VectorXd::Zero(nSensors)) {
+    : settings_(settings), nActions_(nActions), mean_(Eigen::VectorXd::Zero(std::max(nSensors, 0))),
+      m2_(Eigen::VectorXd::Zero(std::max(nSensors, 0))) {
     if (settings.history < 1 || nSensors < 1 || nActions < 0)
         throw InputError(
             fmt::format("state lifter: history ({}) and sensors ({}) must be positive, actions ({}) "
                         "non-negative",
                         settings.history, nSensors, nActions));
+    setStreams(1);
+}
+
+void StateLifter::setStreams(int n) {
+    if (n < 1)
+        throw InputError(fmt::format("state lifter: {} streams (at least one)", n));
+    histories_.assign(n, History{Eigen::MatrixXd::Zero(settings_.history, nSensors()),
+                                 Eigen::MatrixXd::Zero(settings_.history, nActions_), 0});
+}
+
+StateLifter::History& StateLifter::history(int stream) {
+    return const_cast<History&>(std::as_const(*this).history(stream));
+}
+
+const StateLifter::History& StateLifter::history(int stream) const {
+    if (stream < 0 || stream >= nStreams())
+        throw Error(fmt::format("state lifter: stream {} of {}", stream, nStreams()));
+    return histories_[stream];
 }
 
 void StateLifter::record(const Eigen::Ref<const Eigen::VectorXd>& observation) {
@@ -35,24 +54,26 @@ void StateLifter::record(const Eigen::Ref<const Eigen::VectorXd>& observation) {
     m2_.array() += delta.array() * (observation - mean_).array();
 }
 
-Eigen::VectorXd StateLifter::reset(const Eigen::Ref<const Eigen::VectorXd>& firstObservation) {
+Eigen::VectorXd StateLifter::reset(const Eigen::Ref<const Eigen::VectorXd>& firstObservation, int stream) {
+    History& h = history(stream);
     record(firstObservation);
-    sensors_.rowwise() = firstObservation.transpose();
-    actions_.setZero();
-    newest_ = settings_.history - 1;
-    return state();
+    h.sensors.rowwise() = firstObservation.transpose();
+    h.actions.setZero();
+    h.newest = settings_.history - 1;
+    return state(stream);
 }
 
 Eigen::VectorXd StateLifter::push(const Eigen::Ref<const Eigen::VectorXd>& observation,
-                                  const Eigen::Ref<const Eigen::VectorXd>& lastAction) {
+                                  const Eigen::Ref<const Eigen::VectorXd>& lastAction, int stream) {
     if (lastAction.size() != nActions_)
         throw InputError(fmt::format("state lifter: an action of {} values where {} were expected",
                                      lastAction.size(), nActions_));
+    History& h = history(stream);
     record(observation);
-    newest_ = (newest_ + 1) % settings_.history;
-    sensors_.row(newest_) = observation.transpose();
-    actions_.row(newest_) = lastAction.transpose();
-    return state();
+    h.newest = (h.newest + 1) % settings_.history;
+    h.sensors.row(h.newest) = observation.transpose();
+    h.actions.row(h.newest) = lastAction.transpose();
+    return state(stream);
 }
 
 Eigen::VectorXd StateLifter::standardDeviation() const {
@@ -61,7 +82,8 @@ Eigen::VectorXd StateLifter::standardDeviation() const {
     return (m2_ / double(count_ - 1)).cwiseSqrt();
 }
 
-Eigen::VectorXd StateLifter::state() const {
+Eigen::VectorXd StateLifter::state(int stream) const {
+    const History& h = history(stream);
     const int m = settings_.history, i = nSensors(), cols = nColumns();
     Eigen::VectorXd invStd = Eigen::VectorXd::Ones(i);
     Eigen::VectorXd shift = Eigen::VectorXd::Zero(i);
@@ -73,12 +95,12 @@ Eigen::VectorXd StateLifter::state() const {
     }
     Eigen::VectorXd s(stateSize());
     for (int r = 0; r < m; ++r) {
-        const int slot = (newest_ + 1 + r) % m; // r = 0 the oldest
+        const int slot = (h.newest + 1 + r) % m; // r = 0 the oldest
         for (int c = 0; c < i; ++c)
-            s[r * cols + c] = settings_.sensorScale * (sensors_(slot, c) - shift[c]) * invStd[c];
+            s[r * cols + c] = settings_.sensorScale * (h.sensors(slot, c) - shift[c]) * invStd[c];
         if (settings_.includeActions)
             for (int c = 0; c < nActions_; ++c)
-                s[r * cols + i + c] = settings_.actionScale * actions_(slot, c);
+                s[r * cols + i + c] = settings_.actionScale * h.actions(slot, c);
     }
     return s;
 }

@@ -34,20 +34,24 @@ class StateLifter {
 public:
     StateLifter(int nSensors, int nActions, const StateLifterSettings& settings = {});
 
-    int nSensors() const { return static_cast<int>(sensors_.cols()); }
+    int nSensors() const { return static_cast<int>(mean_.size()); }
     int nActions() const { return nActions_; }
     int nColumns() const { return nSensors() + (settings_.includeActions ? nActions_ : 0); }
     int stateSize() const { return settings_.history * nColumns(); }
     const StateLifterSettings& settings() const { return settings_; }
 
-    /// Starts an episode: every row holds the first reading, the actions are zero.  Returns the state.
-    Eigen::VectorXd reset(const Eigen::Ref<const Eigen::VectorXd>& firstObservation);
+    /// Several environments side by side: one history per stream, one set of statistics for all, so that every
+    /// environment's states are scaled alike.  Resets every history (they belong to episodes).
+    void setStreams(int n);
+    int nStreams() const { return static_cast<int>(histories_.size()); }
+
+    /// Starts an episode of `stream`: every row holds the first reading, the actions are zero.  Returns the state.
+    Eigen::VectorXd reset(const Eigen::Ref<const Eigen::VectorXd>& firstObservation, int stream = 0);
     /// Appends the observation that followed `lastAction` (agent side, in [-1, 1]); returns the state.
     Eigen::VectorXd push(const Eigen::Ref<const Eigen::VectorXd>& observation,
-                         const Eigen::Ref<const Eigen::VectorXd>& lastAction);
-    /// The current state (as last returned).
-    Eigen::VectorXd state() const;
-
+                         const Eigen::Ref<const Eigen::VectorXd>& lastAction, int stream = 0);
+    /// The current state of `stream` (as last returned).
+    Eigen::VectorXd state(int stream = 0) const;
     void setFrozen(bool frozen) { frozen_ = frozen; }
     bool frozen() const { return frozen_; }
     long nReadings() const { return count_; }
@@ -68,9 +72,14 @@ private:
 
     StateLifterSettings settings_;
     int nActions_;
-    // The last M raw readings and actions as a ring of rows; row newest_ is the latest.
-    Eigen::MatrixXd sensors_, actions_;
-    int newest_ = 0;
+    // Per stream, the last M raw readings and actions as a ring of rows; row `newest` is the latest.
+    struct History {
+        Eigen::MatrixXd sensors, actions;
+        int newest = 0;
+    };
+    History& history(int stream);
+    const History& history(int stream) const;
+    std::vector<History> histories_;
     bool frozen_ = false;
     long count_ = 0;
     Eigen::VectorXd mean_, m2_; // Welford: mean and sum of squared deviations

@@ -1,5 +1,8 @@
 #include "rl/Training.hpp"
 
+#include <exception>
+#include <thread>
+
 namespace dfdrl::rl {
 
 namespace {
@@ -11,38 +14,89 @@ void checkSizes(const Environment& env, const StateLifter& lifter, int stateSize
                         "{} actions, lifter with {}, agent with state size {} and {} actions",
                         env.observationSize(), env.actionSize(), lifter.describe(), stateSize, actionSize));
 }
+/// steps[i] = envs[i]->step(actions[i]), the environments in threads of their own (the first on this one).
+void stepSideBySide(const std::vector<Environment*>& envs, const std::vector<Eigen::VectorXd>& actions,
+                    std::vector<StepResult>& steps) {
+    std::vector<std::exception_ptr> errors(envs.size());
+    const auto stepOne = [&](std::size_t i) {
+        try {
+            steps[i] = envs[i]->step(actions[i]);
+        } catch (...) {
+            errors[i] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> threads;
+    for (std::size_t i = 1; i < envs.size(); ++i)
+        threads.emplace_back(stepOne, i);
+    stepOne(0);
+    for (std::thread& t : threads)
+        t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e)
+            std::rethrow_exception(e);
+}
+
 } // namespace
+
+void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
+           const TrainSettings& settings, const EpisodeCallback& onEpisode) {
+    if (envs.empty())
+        throw InputError("training needs at least one environment");
+    for (const Environment* env : envs)
+        checkSizes(*env, lifter, agent.stateSize(), agent.actionSize());
+    const std::size_t n = envs.size();
+    lifter.setStreams(static_cast<int>(n));
+    while (agent.counters().envSteps < settings.maxEnvSteps &&
+           agent.counters().episodes < settings.maxEpisodes) {
+        std::vector<EpisodeSummary> summaries(n);
+        std::vector<Eigen::VectorXd> states(n), actions(n);
+        std::vector<StepResult> steps(n);
+        std::vector<NStepCollector> collectors(n, NStepCollector(agent.settings().nStep, agent.settings().gamma));
+        for (std::size_t i = 0; i < n; ++i) {
+            summaries[i].episode = agent.counters().episodes + static_cast<long>(i);
+            summaries[i].environment = static_cast<int>(i);
+            states[i] = lifter.reset(envs[i]->reset(deriveSeed(settings.seed, std::uint64_t(summaries[i].episode))),
+                                     static_cast<int>(i));
+        }
+        bool over = false;
+        while (!over) {
+            for (std::size_t i = 0; i < n; ++i)
+                actions[i] = agent.explore(states[i]);
+            stepSideBySide(envs, actions, steps);
+            over = true;
+            for (std::size_t i = 0; i < n; ++i) {
+                const StepResult& step = steps[i];
+                const Eigen::VectorXd next = lifter.push(step.observation, actions[i], static_cast<int>(i));
+                for (const Transition& t :
+                     collectors[i].push(states[i], actions[i], step.reward, next, step.terminated, step.truncated))
+                    agent.remember(t);
+                if (const std::optional<UpdateStats> stats = agent.onEnvStep())
+                    summaries[i].lastUpdate = stats;
+                summaries[i].episodeReturn += step.reward;
+                ++summaries[i].length;
+                for (const auto& [key, value] : step.info)
+                    summaries[i].infoMeans[key] += value;
+                states[i] = next;
+                const bool ended = step.terminated || step.truncated;
+                if (i > 0 && ended != over)
+                    throw Error("training: environments side by side must end their episodes at the same step");
+                over = ended;
+            }
+        }
+        for (EpisodeSummary& summary : summaries) {
+            agent.countEpisode();
+            summary.envSteps = agent.counters().envSteps;
+            for (auto& [key, value] : summary.infoMeans)
+                value /= summary.length;
+            if (onEpisode)
+                onEpisode(summary);
+        }
+    }
+}
 
 void train(SacAgent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
            const EpisodeCallback& onEpisode) {
-    checkSizes(env, lifter, agent.stateSize(), agent.actionSize());
-    NStepCollector collector(agent.settings().nStep, agent.settings().gamma);
-    while (agent.counters().envSteps < settings.maxEnvSteps &&
-           agent.counters().episodes < settings.maxEpisodes) {
-        EpisodeSummary summary;
-        summary.episode = agent.counters().episodes;
-        Eigen::VectorXd state =
-            lifter.reset(env.reset(deriveSeed(settings.seed, std::uint64_t(summary.episode))));
-        bool over = false;
-        while (!over) {
-            const Eigen::VectorXd action = agent.explore(state);
-            const StepResult step = env.step(action);
-            const Eigen::VectorXd next = lifter.push(step.observation, action);
-            for (const Transition& t :
-                 collector.push(state, action, step.reward, next, step.terminated, step.truncated))
-                agent.remember(t);
-            if (const std::optional<UpdateStats> stats = agent.onEnvStep())
-                summary.lastUpdate = stats;
-            summary.episodeReturn += step.reward;
-            ++summary.length;
-            state = next;
-            over = step.terminated || step.truncated;
-        }
-        agent.countEpisode();
-        summary.envSteps = agent.counters().envSteps;
-        if (onEpisode)
-            onEpisode(summary);
-    }
+    train(agent, std::vector<Environment*>{&env}, lifter, settings, onEpisode);
 }
 
 std::vector<double> evaluate(const GaussianActor<Real>& actor, Environment& env, const StateLifter& lifter,

@@ -1,12 +1,18 @@
 #pragma once
-// The generic training loop of Algorithm 1 for one environment, and a deterministic evaluation.  Everything
-// it changes is passed in (agent, environment, lifter); it keeps no state of its own between calls, so an
-// application can drive several environments side by side with its own loop built from the same calls:
+// The generic training loop of Algorithm 1, and a deterministic evaluation.  Everything it changes is passed
+// in (agent, environments, lifter); it keeps no state of its own between calls:
 //   S = lifter.reset(env.reset(seed));  loop { a = agent.explore(S); step = env.step(a);
 //   S' = lifter.push(step.observation, a); for t in collector.push(S, a, r, S', ...): agent.remember(t);
 //   agent.onEnvStep(); S = S' }
+// With N environments, N episodes run side by side: at every step the agent chooses the N actions, the N
+// environments step at once (one thread each: the expensive part, e.g. a CFD solve), and then the agent
+// lifts, remembers and learns from the N results one environment after the other.  All the agent's work stays
+// on the calling thread in a fixed order, so a run is reproducible for a given seed and N.  The lifter keeps
+// one history per environment and one set of statistics (StateLifter::setStreams).
 #include <functional>
 #include <limits>
+#include <map>
+#include <vector>
 
 #include "rl/Environment.hpp"
 #include "rl/SacAgent.hpp"
@@ -23,16 +29,24 @@ struct TrainSettings {
 
 struct EpisodeSummary {
     long episode = 0;  // 0-based index
+    int environment = 0; // which of the environments ran it
     long envSteps = 0; // agent's total after this episode
     int length = 0;
     double episodeReturn = 0.0;
     std::optional<UpdateStats> lastUpdate;
+    std::map<std::string, double> infoMeans; // mean over the episode's steps of each StepResult::info entry
 };
 
 using EpisodeCallback = std::function<void(const EpisodeSummary&)>;
 
-/// Runs whole episodes while the agent's totals are below both limits; an episode is never cut, so a
-/// checkpoint taken between two calls resumes exactly.
+/// Runs rounds of N = envs.size() side-by-side episodes while the agent's totals are below both limits
+/// (a round that starts below them runs to its end); episodes are never cut, so a checkpoint taken between two
+/// calls resumes exactly.  Episode e (in the agent's count) resets its environment with deriveSeed(seed, e).
+/// The environments must have episodes of equal length (they are stepped in lockstep).  Sets the lifter's
+/// streams to N.  `onEpisode` is called in episode order after each round.
+void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
+           const TrainSettings& settings, const EpisodeCallback& onEpisode = {});
+/// The same with one environment.
 void train(SacAgent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
            const EpisodeCallback& onEpisode = {});
 

@@ -191,3 +191,34 @@ TEST_F(CheckpointTest, PolicyForAnotherObservationSizeIsAClearError) {
 
 } // namespace
 } // namespace dfdrl::rl
+
+namespace dfdrl::rl {
+namespace {
+
+// Two environments side by side: the run is reproducible (threads do not change it), every
+// episode is reported once, in order, and both environments were used.
+TEST(ParallelTraining, SideBySideEnvironmentsGiveAReproducibleRun) {
+    const auto runOnce = [](std::vector<EpisodeSummary>& episodes) {
+        Pendulum a({}, 1), b({}, 2);
+        SacAgent agent(stateSize, 1, smallSettings(), 5);
+        StateLifter lifter = pendulumLifter();
+        train(agent, std::vector<Environment*>{&a, &b}, lifter, {.maxEpisodes = 4, .seed = 9},
+              [&](const EpisodeSummary& s) { episodes.push_back(s); });
+        return agent.act(Eigen::VectorXd::Constant(stateSize, 0.3));
+    };
+    std::vector<EpisodeSummary> first, second;
+    const Eigen::VectorXd actionA = runOnce(first), actionB = runOnce(second);
+    EXPECT_EQ(actionA, actionB);
+    ASSERT_EQ(first.size(), 4u);
+    for (std::size_t k = 0; k < first.size(); ++k) {
+        EXPECT_EQ(first[k].episode, static_cast<long>(k));
+        EXPECT_EQ(first[k].environment, static_cast<int>(k % 2));
+        EXPECT_EQ(first[k].length, 200);
+        EXPECT_EQ(first[k].episodeReturn, second[k].episodeReturn);
+    }
+    EXPECT_EQ(first.back().envSteps, 800);
+    EXPECT_NE(first[0].episodeReturn, first[1].episodeReturn); // different start states
+}
+
+} // namespace
+} // namespace dfdrl::rl

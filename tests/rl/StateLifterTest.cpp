@@ -100,3 +100,40 @@ TEST(StateLifter, WrongObservationOrActionSizeIsAnInputError) {
 
 } // namespace
 } // namespace dfdrl::rl
+
+namespace dfdrl::rl {
+namespace {
+
+TEST(StateLifter, StreamsKeepTheirHistoriesAndShareTheStatistics) {
+    StateLifterSettings s;
+    s.history = 2;
+    StateLifter two(1, 1, s), one(1, 1, s);
+    two.setStreams(2);
+    EXPECT_EQ(two.nStreams(), 2);
+    // The same observations in the same order: the same statistics.
+    two.reset(Eigen::VectorXd::Constant(1, 1.0), 0);
+    two.reset(Eigen::VectorXd::Constant(1, 5.0), 1);
+    two.push(Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 0.5), 0);
+    two.push(Eigen::VectorXd::Constant(1, 7.0), Eigen::VectorXd::Constant(1, -0.5), 1);
+    one.reset(Eigen::VectorXd::Constant(1, 1.0));
+    one.push(Eigen::VectorXd::Constant(1, 5.0), Eigen::VectorXd::Zero(1));
+    one.push(Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Zero(1));
+    one.push(Eigen::VectorXd::Constant(1, 7.0), Eigen::VectorXd::Zero(1));
+    EXPECT_EQ(two.nReadings(), 4);
+    EXPECT_DOUBLE_EQ(two.mean()[0], one.mean()[0]);
+    EXPECT_DOUBLE_EQ(two.standardDeviation()[0], one.standardDeviation()[0]);
+    // Each stream's rows are its own: [1, 2] and [5, 7], standardised alike.
+    const double m = two.mean()[0], sd = two.standardDeviation()[0];
+    const Eigen::VectorXd s0 = two.state(0), s1 = two.state(1);
+    EXPECT_DOUBLE_EQ(s0[0], (1.0 - m) / sd);
+    EXPECT_DOUBLE_EQ(s0[2], (2.0 - m) / sd);
+    EXPECT_DOUBLE_EQ(s0[3], 0.5);
+    EXPECT_DOUBLE_EQ(s1[0], (5.0 - m) / sd);
+    EXPECT_DOUBLE_EQ(s1[2], (7.0 - m) / sd);
+    EXPECT_DOUBLE_EQ(s1[3], -0.5);
+    EXPECT_THROW(two.state(2), Error);
+    EXPECT_THROW(two.setStreams(0), InputError);
+}
+
+} // namespace
+} // namespace dfdrl::rl
