@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 #include "postProcessing/ForceStatistics.hpp"
 
 namespace dfdrl {
@@ -88,6 +89,18 @@ std::vector<std::pair<std::string, double>> ForceSummary::entries() const {
     if (dragReduction)
         e.emplace_back("dragReduction", *dragReduction);
     return e;
+}
+
+void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary, const std::string& sources,
+                       const ForceSummarySettings& settings, const std::string& baselineSource) {
+    std::string text = fmt::format("# Force summary\n# source  : {}\n# lRef    : {}\n# magUInf : {}\n", sources,
+                                   settings.lRef, settings.UInf);
+    if (!baselineSource.empty())
+        text += fmt::format("# baseline: {}\n", baselineSource);
+    text += "#\n# key\tvalue\n";
+    for (const auto& [key, value] : summary.entries())
+        text += fmt::format("{}\t{:.10g}\n", key, value);
+    writeFileAtomically(file, text);
 }
 
 } // namespace dfdrl

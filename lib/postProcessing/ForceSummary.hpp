@@ -5,6 +5,7 @@
 //     from the up-crossings of ⟨C_L⟩ (ForceStatistics.hpp),
 //     drag reduction against a baseline:  DR = 100 · (1 − ⟨C_D⟩ / ⟨C_D⟩_baseline)  [%]
 // (the paper's measure of control performance; positive = less drag).
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -44,6 +45,11 @@ double dragReduction(double meanCd, double baselineMeanCd);
 /// The summary of columns Cd and Cl of `history` (errors name the file if either is missing).
 ForceSummary forceSummary(const ForceHistory& history, const ForceSummarySettings& settings,
                           std::optional<double> baselineMeanCd = std::nullopt);
+
+/// summary.dat: a commented header (sources, lRef, magUInf, baseline) and a "key value" line per
+/// entry, written atomically.  `baselineSource` empty: no baseline line.
+void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary, const std::string& sources,
+                       const ForceSummarySettings& settings, const std::string& baselineSource = "");
 
 /// ⟨C_D⟩ of a baseline history over [from, to] clipped to the history's own range.
 double meanDrag(const ForceHistory& history, double from, double to);

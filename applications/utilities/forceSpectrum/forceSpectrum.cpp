@@ -17,8 +17,7 @@
 #include "core/Log.hpp"
 #include "io/CaseDirectory.hpp"
 #include "postProcessing/ForceHistory.hpp"
-#include "postProcessing/FunctionObject.hpp"
-#include "postProcessing/Spectrum.hpp"
+#include "postProcessing/ForceSpectra.hpp"
 
 using namespace dfdrl;
 
@@ -45,58 +44,26 @@ int main(int argc, char** argv) {
         const ForceHistory history = all.window(from, to);
         const double lRef = args.positiveNumber("lRef", all.metadataNumber("lRef").value_or(0.1));
         const double UInf = args.positiveNumber("UInf", all.metadataNumber("magUInf").value_or(1.0));
-        if (history.size() < 2)
-            throw InputError(fmt::format("{}: only {} sample in [{}, {}]", all.describeSources(), history.size(),
-                                         from, to));
 
-        // 2. Uniform samples: an adaptive time step is interpolated onto its mean step.
-        const std::vector<double>& t = history.time();
-        double dt = uniformInterval(t);
-        const bool resampled = dt == 0.0;
-        if (resampled) {
-            dt = (t.back() - t.front()) / (t.size() - 1);
-            log::info("Non-uniform time steps: interpolated linearly onto dt = {:.6g}", dt);
-        }
-        const auto samples = [&](const std::string& name) -> Eigen::VectorXd {
-            const std::vector<double>& x = history.column(name);
-            if (resampled)
-                return resampleUniform(t, x, dt);
-            return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-        };
-
-        // 3. Welch PSDs of both coefficients, on the same segments.
+        // 2. Welch PSDs of both coefficients, on the same segments (a varying step is resampled).
         WelchSettings welch;
         welch.segmentTime = args.number("segment", 0.0);
         if (args.has("segment") && !(welch.segmentTime > 0.0))
             throw InputError(fmt::format("option -segment: must be positive, not {}", welch.segmentTime));
         welch.overlap = args.number("overlap", 0.5);
-        const Spectrum psdCd = welchSpectrum(samples("Cd"), dt, welch);
-        const Spectrum psdCl = welchSpectrum(samples("Cl"), dt, welch);
+        const ForceSpectra spectra = forceSpectra(history, welch);
+        const Spectrum& psdCd = spectra.cd;
+        const Spectrum& psdCl = spectra.cl;
+        const std::vector<double>& t = history.time();
+        const double dt = spectra.dt;
+        if (spectra.resampled)
+            log::info("Non-uniform time steps: interpolated linearly onto dt = {:.6g}", dt);
 
-        // 4. psd.dat, with the method in its header.
+        // 3. psd.dat, with the method in its header.
         const std::filesystem::path file = cd.root() / "postProcessing" / function / "spectrum" / "psd.dat";
-        {
-            DatFile out(file,
-                        {"Power spectral density of the force coefficients (Welch)",
-                         fmt::format("source  : {}", history.describeSources()),
-                         fmt::format("time    : [{:.10g}, {:.10g}], {} samples, dt = {:.6g}{}", t.front(), t.back(),
-                                     t.size(), dt, resampled ? " (resampled linearly)" : ""),
-                         fmt::format("window  : Hann (periodic), segment {} samples = {:.6g}, overlap {}, "
-                                     "{} segments, mean removed per segment",
-                                     psdCl.segmentLength, psdCl.segmentLength * dt, welch.overlap,
-                                     psdCl.nSegments),
-                         "scaling : one-sided density [1/frequency], sum(PSD) df = variance",
-                         fmt::format("lRef    : {}", lRef), fmt::format("magUInf : {}", UInf),
-                         fmt::format("St(Cl)  : {:.6g}", strouhalNumber(psdCl.peakFrequency(), lRef, UInf)),
-                         fmt::format("St(Cd)  : {:.6g}", strouhalNumber(psdCd.peakFrequency(), lRef, UInf)), ""},
-                        {"f", "St", "PSD_Cd", "PSD_Cl"});
-            for (std::size_t k = 0; k < psdCl.frequency.size(); ++k) {
-                const double f = psdCl.frequency[k];
-                out.writeRow(f, {strouhalNumber(f, lRef, UInf), psdCd.density[k], psdCl.density[k]});
-            }
-        }
+        writeForceSpectra(file, history, spectra, welch, lRef, UInf);
 
-        // 5. The peaks.
+        // 4. The peaks.
         const double fCl = psdCl.peakFrequency(), fCd = psdCd.peakFrequency();
         log::info("Window [{:.6g}, {:.6g}]: {} samples, dt = {:.6g}", t.front(), t.back(), t.size(), dt);
         log::info("Welch: Hann window, {} segments of {} samples ({:.6g}), overlap {}, df = {:.6g}",

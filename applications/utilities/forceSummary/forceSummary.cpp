@@ -103,15 +103,8 @@ int main(int argc, char** argv) {
             log::info("  drag reduction     {:.4g} %  (baseline <Cd> = {:.6g}, {})", *s.dragReduction,
                       *s.baselineMeanCd, baselineSource);
 
-        std::string text = fmt::format("# Force summary\n# source  : {}\n# lRef    : {}\n# magUInf : {}\n",
-                                       history.describeSources(), settings.lRef, settings.UInf);
-        if (baseline)
-            text += fmt::format("# baseline: {}\n", baselineSource);
-        text += "#\n# key\tvalue\n";
-        for (const auto& [key, value] : s.entries())
-            text += fmt::format("{}\t{:.10g}\n", key, value);
         const std::filesystem::path file = cd.root() / "postProcessing" / function / "summary.dat";
-        writeFileAtomically(file, text);
+        writeForceSummary(file, s, history.describeSources(), settings, baseline ? baselineSource : "");
         log::info("Wrote {}", file.string());
         return 0;
     });
