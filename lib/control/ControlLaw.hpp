@@ -14,30 +14,40 @@
 //     phase: 0            # [deg]  (optional)
 //     offset: 0           # (optional)
 //
+//     type: policy        # a trained agent (dfTrain): its deterministic action tanh(μ(S)) on
+//     file: training/policy   # the state lifted from the sensors of constant/sensorProperties
+//
 // A law is asked for an action at the start of every action period (actionInterval) and the
 // action is held for that period, smoothed at every step by the JetActuator — the path an
 // agent's actions take, so open-loop runs and trainings actuate the flow the same way.
+#include <filesystem>
 #include <memory>
 #include <string>
 
-#include <Eigen/Core>
-
 #include "core/Registry.hpp"
 #include "io/Dictionary.hpp"
+#include "postProcessing/FunctionObject.hpp"
 
 namespace dfdrl {
 
 class ControlLaw {
 public:
     virtual ~ControlLaw() = default;
-    /// The action for the period starting at `time`, given the sensor readings then.
-    virtual double action(double time, const Eigen::VectorXd& observation) = 0;
+    /// The action for the period starting now; a law that observes the flow reads it from `flow`.
+    virtual double action(const FlowView& flow) = 0;
     /// One line for the banner.
     virtual std::string describe() const = 0;
 };
 
-using ControlLawRegistry = Registry<ControlLaw, const Dictionary&>;
-/// constant, sinusoid (`none` is the absence of a law and is handled by the caller).
+/// What a law may need besides its own settings.
+struct ControlLawContext {
+    std::filesystem::path caseDir;
+    const PolyMesh& mesh;
+    double maxAmplitude; // physical action = maxAmplitude · agent action
+};
+
+using ControlLawRegistry = Registry<ControlLaw, const Dictionary&, const ControlLawContext&>;
+/// constant, sinusoid, policy (`none` is the absence of a law and is handled by the caller).
 ControlLawRegistry& controlLaws();
 
 } // namespace dfdrl

@@ -1,5 +1,7 @@
 #include "control/FlowControlEnvironment.hpp"
 
+#include <cmath>
+
 namespace dfdrl {
 
 EnvironmentSettings EnvironmentSettings::read(const Dictionary& d) {
@@ -104,13 +106,17 @@ rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& actio
     r.reward = dragReward(reward_, cd_, cl_);
     r.truncated = actions_ >= settings_.actionsPerEpisode;
     const double n = static_cast<double>(cd_.size());
-    double cd = 0, cl = 0;
+    double cd = 0, cl = 0, cl2 = 0, clAbs = 0;
     for (std::size_t i = 0; i < cd_.size(); ++i) {
         cd += cd_[i] / n;
         cl += cl_[i] / n;
+        cl2 += cl_[i] * cl_[i] / n;
+        clAbs += std::abs(cl_[i]) / n;
     }
     r.info = {{"Cd", cd},
               {"Cl", cl},
+              {"ClSquared", cl2},
+              {"ClAbs", clAbs},
               {"Qstar", actuator_.normalisedFlowRate(forceSettings_.magUInf, forceSettings_.lRef)},
               {"amplitude", actuator_.amplitude()},
               {"time", case_.flow().time()}};

@@ -7,7 +7,8 @@
 //   rl::StepResult r = env.step(a);                // a in [−1, 1]: jet amplitude a · maxAmplitude
 //   // r.observation: the sensor readings at the end of the action period
 //   // r.reward: C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T| over that period (control/Reward.hpp)
-//   // r.info: Cd, Cl (period means), Qstar (jet1, at the end), amplitude, time
+//   // r.info: Cd, Cl, ClSquared, ClAbs (means over the period's time steps), Qstar (jet1, at
+//   //         the end), amplitude, time
 //   // r.truncated after actionsPerEpisode actions
 //
 // The case is a normal case folder: mesh, fields, a stored uncontrolled state (a time folder

@@ -20,8 +20,9 @@ std::unique_ptr<JetControl> JetControl::read(FlowCase& flowCase) {
             settings = ActuationSettings::read(*actuation);
         else
             settings.signalLocation = settings.intervalLocation = d.location();
-        control = std::make_unique<JetControl>(flowCase, settings,
-                                               controlLaws().create(type, controller.location("type"), controller));
+        const ControlLawContext context{flowCase.caseDir().root(), flowCase.mesh(), settings.maxAmplitude};
+        control = std::make_unique<JetControl>(
+            flowCase, settings, controlLaws().create(type, controller.location("type"), controller, context));
     } else {
         // Uncontrolled: the other settings may stay in the file for the next controlled run.
         for (const std::string& key : controller.keys())
@@ -36,15 +37,23 @@ JetControl::JetControl(FlowCase& flowCase, const ActuationSettings& actuation, s
     : case_(flowCase), actuator_(flowCase.flow(), actuation),
       stepsPerAction_(actuation.stepsPerAction(flowCase.flow().deltaT())), law_(std::move(law)) {
     // Mid-action (a restart): the action of the period under way, the amplitude as written.
-    const long index = flowCase.flow().timeIndex();
-    const double actionStart = static_cast<double>(index - index % stepsPerAction_) * flowCase.flow().deltaT();
-    actuator_.setAction(law_->action(actionStart, Eigen::VectorXd()));
+    // (An open-loop law gives the same action again; a policy sees the flow of now.)
+    const IncompressibleFlow& flow = flowCase.flow();
+    if (flow.timeIndex() % stepsPerAction_ != 0) {
+        const long start = flow.timeIndex() - flow.timeIndex() % stepsPerAction_;
+        actuator_.setAction(law_->action(view(static_cast<double>(start) * flow.deltaT())));
+    }
+}
+
+FlowView JetControl::view(double time) const {
+    const IncompressibleFlow& flow = case_.flow();
+    return FlowView{case_.mesh(), flow.U(), flow.p(), time, flow.settings().nu};
 }
 
 void JetControl::beforeStep() {
     const IncompressibleFlow& flow = case_.flow();
     if (flow.timeIndex() % stepsPerAction_ == 0)
-        actuator_.setAction(law_->action(flow.time(), Eigen::VectorXd()));
+        actuator_.setAction(law_->action(view(flow.time())));
     actuator_.advance();
 }
 

@@ -2,7 +2,7 @@
 // The jets of a cylinderFoamDRL run, set from constant/controlProperties:
 //
 //   actuation:  {...}     # control/JetActuator.hpp: signal, maxAmplitude, smoothing, actionInterval
-//   controller: {...}     # control/ControlLaw.hpp: none | constant | sinusoid
+//   controller: {...}     # control/ControlLaw.hpp: none | constant | sinusoid | policy
 //   environment: {...}    # read by the RL applications only (control/FlowControlEnvironment.hpp)
 //
 // Actions start at the multiples of actionInterval counted from t = 0, so a restarted run
@@ -35,6 +35,8 @@ public:
     std::vector<std::string> describe() const;
 
 private:
+    FlowView view(double time) const;
+
     FlowCase& case_;
     JetActuator actuator_;
     int stepsPerAction_;

@@ -1,0 +1,95 @@
+// dfEval: runs a trained policy deterministically from the stored uncontrolled state and
+// reports what it did to the forces.
+//
+//   dfEval [-case DIR] [-policy FILE] [-actions N] [-writeInterval T] [-output DIR] [-from T]
+//
+// Builds the evaluation case (default DIR/evaluation: lib/control/PolicyEvaluation.hpp), runs it
+// like cylinderFoamDRL with the policy as controller (forces with Q*, probes, sensors, fields
+// every writeInterval), then writes postProcessing/forceCoeffs/summary.dat and spectrum/psd.dat
+// there and prints mean C_D, the drag reduction against the stored uncontrolled run, std C_L,
+// C_L rms and St, next to the same figures of the uncontrolled flow.
+#include "control/FlowCase.hpp"
+#include "control/JetControl.hpp"
+#include "control/PolicyEvaluation.hpp"
+#include "control/Reward.hpp"
+#include "core/Application.hpp"
+#include "core/Log.hpp"
+#include "postProcessing/ForceSpectra.hpp"
+#include "postProcessing/ForceSummary.hpp"
+
+using namespace dfdrl;
+
+int main(int argc, char** argv) {
+    const std::vector<ApplicationOption> options = {
+        {"policy", true, "policy file (default: DIR/training/policy)"},
+        {"actions", true, "action periods to run (default: the episode length, actionsPerEpisode)"},
+        {"writeInterval", true, "simulated time between written fields (default: only the end)"},
+        {"output", true, "the evaluation case folder (default: DIR/evaluation; replaced)"},
+        {"from", true, "start of the summary window (default: the middle of the run)"},
+    };
+    return runApplication(argc, argv, "dfEval", "Runs a trained policy on the cylinder and summarises the forces.",
+                          options, [](const ApplicationArgs& args) {
+        EvaluationPlan plan;
+        plan.policy = args.get("policy", (args.caseDir / "training/policy").string());
+        if (args.has("actions"))
+            plan.actions = static_cast<long>(args.positiveNumber("actions", 1.0));
+        if (args.has("writeInterval"))
+            plan.writeInterval = args.positiveNumber("writeInterval", 1.0);
+        plan.output = args.get("output", (args.caseDir / "evaluation").string());
+        const EvaluationCase evaluation = prepareEvaluationCase(args.caseDir, plan);
+        log::info("evaluation case: {}", evaluation.dir.string());
+
+        // The run, as cylinderFoamDRL does it.
+        FlowCase flowCase(evaluation.dir);
+        const std::unique_ptr<JetControl> control = JetControl::read(flowCase);
+        for (const std::string& line : flowCase.describe())
+            log::info("{}", line);
+        for (const std::string& line : control->describe())
+            log::info("{}", line);
+        log::info("");
+        flowCase.run([&] { control->beforeStep(); });
+        if (!flowCase.forceSettings())
+            throw InputError("system/controlDict has no forceCoeffs function: nothing to summarise");
+
+        // The forces under control against the stored uncontrolled run.
+        const auto& [function, forces] = *flowCase.forceSettings();
+        const auto [env, actuation] = readEnvironmentProperties(args.caseDir);
+        ForceSummarySettings window;
+        window.lRef = forces.lRef;
+        window.UInf = forces.magUInf;
+        window.from = args.number("from", 0.5 * (evaluation.startTime + evaluation.endTime));
+        window.to = evaluation.endTime;
+        ForceSummarySettings before = window;
+        before.from = evaluation.startTime - env.baselineWindow;
+        before.to = evaluation.startTime;
+        const ForceHistory stored = ForceHistory::readFunctionObject(args.caseDir, function);
+        const ForceSummary uncontrolled = forceSummary(stored, before);
+        // The drag reduction is against the reward's baseline (whole lift periods of the stored run).
+        const double baseline = baselineDrag(stored, before.from, before.to);
+        const ForceHistory controlled = ForceHistory::readFunctionObject(evaluation.dir, function);
+        const ForceSummary s = forceSummary(controlled, window, baseline);
+
+        const std::filesystem::path out = evaluation.dir / "postProcessing" / function;
+        writeForceSummary(out / "summary.dat", s, controlled.describeSources(), window,
+                          fmt::format("{}, whole lift periods of [{:g}, {:g}]", stored.describeSources(), before.from,
+                                      before.to));
+        const ForceHistory windowed = controlled.window(window.from, window.to);
+        writeForceSpectra(out / "spectrum/psd.dat", windowed, forceSpectra(windowed, window.welch), window.welch,
+                          window.lRef, window.UInf);
+
+        log::info("");
+        log::info("{:<14} {:>14} {:>14}", "", "uncontrolled", "policy");
+        log::info("{:<14} {:>14} {:>14}", "window", fmt::format("[{:g}, {:g}]", uncontrolled.from, uncontrolled.to),
+                  fmt::format("[{:g}, {:g}]", s.from, s.to));
+        log::info("{:<14} {:>14.4f} {:>14.4f}", "mean Cd", uncontrolled.meanCd, s.meanCd);
+        log::info("{:<14} {:>14.4f} {:>13.2f}%", "drag reduction", baseline, *s.dragReduction);
+        log::info("{:<14} {:>14.4f} {:>14.4f}", "std Cd", uncontrolled.stdCd, s.stdCd);
+        log::info("{:<14} {:>14.4f} {:>14.4f}", "mean Cl", uncontrolled.meanCl, s.meanCl);
+        log::info("{:<14} {:>14.4f} {:>14.4f}", "std Cl", uncontrolled.stdCl, s.stdCl);
+        log::info("{:<14} {:>14.4f} {:>14.4f}", "Cl rms", uncontrolled.rmsCl, s.rmsCl);
+        log::info("{:<14} {:>14.4f} {:>14.4f}", "St (PSD)", uncontrolled.strouhalPsd, s.strouhalPsd);
+        log::info("");
+        log::info("Wrote {} and {}", (out / "summary.dat").string(), (out / "spectrum/psd.dat").string());
+        return 0;
+    });
+}

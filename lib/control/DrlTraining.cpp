@@ -1,0 +1,140 @@
+#include "control/DrlTraining.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/Log.hpp"
+#include "core/Timer.hpp"
+#include "io/AtomicFile.hpp"
+#include "rl/Checkpoint.hpp"
+
+namespace dfdrl {
+
+namespace {
+
+const char* curveHeader =
+    "# DF-DRL training (dfTrain): one row per episode\n"
+    "# dragReduction = 100 (1 - Cd / Cd_baseline); stdCl from the time steps of the episode\n"
+    "# episode\tenvironment\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
+
+std::string formatDuration(double seconds) {
+    const long s = std::lround(std::max(0.0, seconds));
+    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60) : fmt::format("{}m{:02d}s", s / 60, s % 60);
+}
+
+} // namespace
+
+DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
+    : case_(caseDir), output_(caseDir / "training"),
+      properties_(rl::AgentProperties::readFile(CaseDirectory(caseDir).constant("agentProperties"))) {
+    const auto [envSettings, actuation] = readEnvironmentProperties(caseDir);
+    for (int i = 0; i < properties_.training.environments; ++i)
+        environments_.push_back(std::make_unique<FlowControlEnvironment>(caseDir, envSettings, actuation));
+    const FlowControlEnvironment& env = *environments_.front();
+    lifter_ = std::make_unique<rl::StateLifter>(env.observationSize(), env.actionSize(), properties_.lifter);
+    agent_ = std::make_unique<rl::SacAgent>(lifter_->stateSize(), env.actionSize(), properties_.sac,
+                                            properties_.training.seed);
+    std::filesystem::create_directories(output_);
+    if (resume) {
+        const std::filesystem::path checkpoint = output_ / "checkpoint";
+        if (!std::filesystem::exists(checkpoint))
+            throw IOError(fmt::format("cannot resume: there is no checkpoint '{}'", checkpoint.string()));
+        rl::readCheckpoint(checkpoint, *agent_, *lifter_);
+    }
+    startLearningCurve(resume);
+}
+
+void DrlTraining::startLearningCurve(bool resume) {
+    const std::filesystem::path file = output_ / "learningCurve.dat";
+    std::string kept = curveHeader;
+    if (resume && std::filesystem::exists(file)) {
+        // Rows after the checkpoint are run again; keep the others.
+        std::ifstream in(file);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#')
+                continue;
+            std::istringstream row(line);
+            long episode = 0;
+            std::vector<double> values;
+            row >> episode;
+            for (double v; row >> v;)
+                values.push_back(v);
+            if (episode < agent_->counters().episodes && !values.empty()) {
+                kept += line + "\n";
+                wallOffset_ = values.back();
+            }
+        }
+    }
+    writeFileAtomically(file, kept);
+    curve_.open(file, std::ios::app);
+    if (!curve_)
+        throw IOError(fmt::format("cannot write '{}'", file.string()));
+}
+
+std::vector<std::string> DrlTraining::describe() const {
+    std::vector<std::string> lines = environments_.front()->describe();
+    const rl::SacSettings& s = properties_.sac;
+    lines.push_back(fmt::format("agent       : {} on the {} state ({}), actor {} critic {}, lr {:g}/{:g}, gamma {:g}, "
+                                "alpha {}{:g}, batch {}, buffer {}, warm-up {} steps",
+                                properties_.algorithm, properties_.stateType, lifter_->describe(),
+                                fmt::join(s.actorHidden, "x"), fmt::join(s.criticHidden, "x"), s.actorLearningRate,
+                                s.criticLearningRate, s.gamma, s.autoAlpha ? "auto from " : "", s.alpha, s.batchSize,
+                                s.bufferSize, s.warmupSteps));
+    lines.push_back(fmt::format("training    : {} episodes ({} done), {} environments side by side, seed {}, "
+                                "checkpoint every {}",
+                                properties_.training.episodes, agent_->counters().episodes,
+                                properties_.training.environments, properties_.training.seed,
+                                properties_.training.checkpointInterval));
+    lines.push_back(fmt::format("output      : {}", output_.string()));
+    return lines;
+}
+
+void DrlTraining::writeCheckpointAndPolicy() const {
+    rl::writeCheckpoint(output_ / "checkpoint", *agent_, *lifter_);
+    rl::StateLifter frozen = *lifter_;
+    frozen.setFrozen(true);
+    frozen.setStreams(1);
+    rl::writePolicy(output_ / "policy", agent_->actor(), frozen);
+}
+
+void DrlTraining::record(const rl::EpisodeSummary& e) {
+    const auto mean = [&](const char* key) { return e.infoMeans.at(key); };
+    const double cd = mean("Cd"), cl = mean("Cl");
+    const double stdCl = std::sqrt(std::max(0.0, mean("ClSquared") - cl * cl));
+    const double baseline = environments_.front()->baselineDrag();
+    const double reduction = 100.0 * (1.0 - cd / baseline);
+    const double wall = wallOffset_ + wallTime() - wallStart_;
+    curve_ << fmt::format("{}\t{}\t{}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.6g}\t{:.1f}\n", e.episode,
+                          e.environment, e.envSteps, e.episodeReturn, cd, cl, stdCl, mean("ClAbs"), reduction, wall);
+    curve_.flush();
+    const long done = e.episode + 1, total = properties_.training.episodes;
+    const double perEpisode = (wallTime() - wallStart_) / std::max(1L, done - lastCheckpointAtStart_);
+    log::info("episode {:>4}/{} env {}  return {:+8.3f}  Cd {:.4f} (drag {:+.1f} %)  std Cl {:.3f}  |Cl| {:.3f}  "
+              "{:.1f} s/episode  ETA {}",
+              done, total, e.environment, e.episodeReturn, cd, -reduction, stdCl, mean("ClAbs"), perEpisode,
+              formatDuration(perEpisode * static_cast<double>(total - done)));
+}
+
+long DrlTraining::run() {
+    wallStart_ = wallTime();
+    lastCheckpointAtStart_ = agent_->counters().episodes;
+    const long target = properties_.training.episodes;
+    const long first = agent_->counters().episodes;
+    std::vector<rl::Environment*> envs;
+    for (auto& e : environments_)
+        envs.push_back(e.get());
+    const long every = properties_.training.checkpointInterval;
+    while (agent_->counters().episodes < target) {
+        // One call per checkpoint interval, so that checkpoints fall between rounds.
+        const long next = std::min(target, (agent_->counters().episodes / every + 1) * every);
+        rl::train(*agent_, envs, *lifter_, {.maxEpisodes = next, .seed = properties_.training.seed},
+                  [&](const rl::EpisodeSummary& e) { record(e); });
+        writeCheckpointAndPolicy();
+        log::info("checkpoint after {} episodes: {}", agent_->counters().episodes,
+                  (output_ / "checkpoint").string());
+    }
+    return agent_->counters().episodes - first;
+}
+
+} // namespace dfdrl

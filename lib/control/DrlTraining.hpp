@@ -1,0 +1,57 @@
+#pragma once
+// What dfTrain does (paper Algorithm 1 on the cylinder): N FlowControlEnvironments of one case
+// side by side, a SAC agent and its state lifter from constant/agentProperties
+// (rl/AgentProperties.hpp), trained for the planned number of episodes, with its outputs in
+// <case>/training/:
+//
+//   learningCurve.dat   one row per episode: episode, environment, envSteps, return, Cd, Cl,
+//                       stdCl, meanAbsCl, dragReduction [%], wallTime [s since the start]
+//   checkpoint          agent (networks, optimisers, replay buffer, random state, counters) and
+//                       lifter statistics, written atomically every checkpointInterval episodes
+//                       and at the end (rl/Checkpoint.hpp)
+//   policy              the actor and the lifter: what dfEval and cylinderFoamDRL run
+//
+// resume = true goes on from the checkpoint: the learning curve keeps its rows up to the
+// checkpoint's episode count and the run continues exactly as if it had not stopped (with the
+// same number of environments).
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "control/FlowControlEnvironment.hpp"
+#include "rl/AgentProperties.hpp"
+#include "rl/SacAgent.hpp"
+#include "rl/StateLifter.hpp"
+#include "rl/Training.hpp"
+
+namespace dfdrl {
+
+class DrlTraining {
+public:
+    DrlTraining(const std::filesystem::path& caseDir, bool resume);
+
+    /// Trains to the planned episode count, printing a line per episode. Returns the episodes run.
+    long run();
+
+    const rl::AgentProperties& properties() const { return properties_; }
+    std::filesystem::path outputDir() const { return output_; }
+    std::vector<std::string> describe() const;
+
+private:
+    void writeCheckpointAndPolicy() const;
+    void startLearningCurve(bool resume);
+    void record(const rl::EpisodeSummary& episode);
+
+    std::filesystem::path case_, output_;
+    rl::AgentProperties properties_;
+    std::vector<std::unique_ptr<FlowControlEnvironment>> environments_;
+    std::unique_ptr<rl::SacAgent> agent_;
+    std::unique_ptr<rl::StateLifter> lifter_;
+    std::ofstream curve_;
+    double wallOffset_ = 0.0; // wall time of the run before a resume
+    double wallStart_ = 0.0;
+    long lastCheckpointAtStart_ = 0; // the agent's episodes when this run started
+};
+
+} // namespace dfdrl

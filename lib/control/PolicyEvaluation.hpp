@@ -1,0 +1,31 @@
+#pragma once
+// dfEval's case: a copy of a training case that runs a trained policy from the stored
+// uncontrolled state, with the case's own function objects (forces with Q*, probes, sensors),
+// so that its results are a normal case folder (ParaView, forceSummary, forceSpectrum):
+//
+//   <output>/system, constant     copied; controlDict starts at the stored time and ends after
+//                                 `actions` action periods; controlProperties' controller is
+//                                 {type: policy, file: <policy>}
+//   <output>/<initialTime>/       the stored state
+#include <filesystem>
+
+#include "control/FlowControlEnvironment.hpp"
+
+namespace dfdrl {
+
+struct EvaluationPlan {
+    std::filesystem::path policy;  // the policy file
+    long actions = 0;              // action periods to run (0: the episode length)
+    double writeInterval = 0.0;    // between written fields (0: only the end)
+    std::filesystem::path output;  // the evaluation case
+};
+
+struct EvaluationCase {
+    std::filesystem::path dir;
+    double startTime = 0.0, endTime = 0.0;
+};
+
+/// Builds the evaluation case (replacing `plan.output`); errors name the training case's files.
+EvaluationCase prepareEvaluationCase(const std::filesystem::path& caseDir, const EvaluationPlan& plan);
+
+} // namespace dfdrl

@@ -1,0 +1,81 @@
+#include "rl/AgentProperties.hpp"
+
+namespace dfdrl::rl {
+
+namespace {
+
+StateLifterSettings readLifter(const Dictionary& d, std::string& type) {
+    type = d.getChoiceOr("type", "dynamicFeature", {"dynamicFeature", "vanilla"});
+    StateLifterSettings s = type == "vanilla" ? StateLifterSettings::vanilla() : StateLifterSettings{};
+    if (type == "dynamicFeature") {
+        s.history = d.getOr<int>("history", s.history);
+        if (s.history < 1)
+            throw d.error("history", "must be at least 1");
+        s.actionScale = d.getOr<double>("actionScale", s.actionScale);
+    }
+    s.sensorScale = d.getOr<double>("sensorScale", s.sensorScale);
+    s.standardise = d.getOr<bool>("standardise", s.standardise);
+    return s;
+}
+
+SacSettings readSac(const Dictionary& d) {
+    SacSettings s;
+    s.actorHidden = d.getOr<std::vector<int>>("actorHidden", s.actorHidden);
+    s.criticHidden = d.getOr<std::vector<int>>("criticHidden", s.criticHidden);
+    s.actorLearningRate = d.getInRangeOr("actorLearningRate", s.actorLearningRate, 1e-300, 1e300);
+    s.criticLearningRate = d.getInRangeOr("criticLearningRate", s.criticLearningRate, 1e-300, 1e300);
+    s.alphaLearningRate = d.getInRangeOr("alphaLearningRate", s.alphaLearningRate, 1e-300, 1e300);
+    s.gamma = d.getInRangeOr("gamma", s.gamma, 0.0, 1.0);
+    s.tau = d.getInRangeOr("tau", s.tau, 1e-300, 1.0);
+    s.alpha = d.getInRangeOr("alpha", s.alpha, 1e-300, 1e300);
+    s.autoAlpha = d.getOr<bool>("autoAlpha", s.autoAlpha);
+    if (d.has("targetEntropy"))
+        s.targetEntropy = d.get<double>("targetEntropy");
+    s.batchSize = d.getOr<int>("batchSize", s.batchSize);
+    s.bufferSize = d.getOr<long>("bufferSize", s.bufferSize);
+    s.warmupSteps = d.getOr<long>("warmupSteps", s.warmupSteps);
+    s.updatesPerStep = d.getOr<int>("updatesPerStep", s.updatesPerStep);
+    s.nStep = d.getOr<int>("nStep", s.nStep);
+    try {
+        s.validate();
+    } catch (const InputError& e) {
+        throw InputError(d.location(), e.what());
+    }
+    return s;
+}
+
+TrainingPlan readTraining(const Dictionary& d) {
+    TrainingPlan t;
+    t.episodes = d.getOr<long>("episodes", t.episodes);
+    if (t.episodes < 1)
+        throw d.error("episodes", "must be at least 1");
+    t.environments = d.getOr<int>("environments", t.environments);
+    if (t.environments < 1)
+        throw d.error("environments", "must be at least 1");
+    t.seed = static_cast<std::uint64_t>(d.getOr<long>("seed", 0));
+    t.checkpointInterval = d.getOr<long>("checkpointInterval", t.checkpointInterval);
+    if (t.checkpointInterval < 1)
+        throw d.error("checkpointInterval", "must be at least 1");
+    return t;
+}
+
+} // namespace
+
+AgentProperties AgentProperties::read(const Dictionary& d) {
+    AgentProperties p;
+    p.algorithm = d.getChoiceOr("algorithm", p.algorithm, {"SAC"});
+    if (const auto state = d.optionalSubDict("state"))
+        p.lifter = readLifter(*state, p.stateType);
+    if (const auto sac = d.optionalSubDict("sac"))
+        p.sac = readSac(*sac);
+    if (const auto training = d.optionalSubDict("training"))
+        p.training = readTraining(*training);
+    d.checkAllRead();
+    return p;
+}
+
+AgentProperties AgentProperties::readFile(const std::filesystem::path& file) {
+    return read(Dictionary::readFile(file));
+}
+
+} // namespace dfdrl::rl

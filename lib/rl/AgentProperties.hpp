@@ -1,0 +1,66 @@
+#pragma once
+// The agent dictionary of a case (constant/agentProperties, YAML): the algorithm and its
+// settings, the state lifting, and how long and how wide to train.  Every key is optional; the
+// defaults are the paper's (Table A2; docs/rl.md says where each comes from).
+//
+//   algorithm: SAC
+//   state:
+//     type: dynamicFeature     # dynamicFeature (the paper's DF-SAC) | vanilla (current readings only)
+//     history: 30              # M rows (dynamicFeature only)
+//     sensorScale: 1           # α, the sensor columns' scale
+//     actionScale: 1           # β, the action columns' scale (dynamicFeature only)
+//     standardise: true        # running per-sensor standardisation
+//   sac:
+//     actorHidden: [512, 512]
+//     criticHidden: [512, 512]
+//     actorLearningRate: 3.0e-4
+//     criticLearningRate: 2.0e-4
+//     gamma: 0.97
+//     tau: 0.005
+//     alpha: 0.2               # temperature (fixed unless autoAlpha)
+//     autoAlpha: false
+//     targetEntropy: -1        # autoAlpha only; default −dim(A)
+//     alphaLearningRate: 3.0e-4
+//     batchSize: 512
+//     bufferSize: 100000
+//     warmupSteps: 1000        # environment steps of uniform random actions before learning
+//     updatesPerStep: 1
+//     nStep: 1
+//   training:
+//     episodes: 200
+//     environments: 2          # side by side, one thread (core) each
+//     seed: 0
+//     checkpointInterval: 10   # episodes between checkpoints (and policy files)
+//
+// The agent knows nothing of the plant: which sensors it sees and what it is rewarded for are
+// the environment's settings (for the cylinder: constant/sensorProperties and controlProperties).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "io/Dictionary.hpp"
+#include "rl/SacAgent.hpp"
+#include "rl/StateLifter.hpp"
+
+namespace dfdrl::rl {
+
+struct TrainingPlan {
+    long episodes = 200;
+    int environments = 2;
+    std::uint64_t seed = 0;
+    long checkpointInterval = 10;
+};
+
+struct AgentProperties {
+    std::string algorithm = "SAC";
+    std::string stateType = "dynamicFeature";
+    StateLifterSettings lifter;
+    SacSettings sac;
+    TrainingPlan training;
+
+    /// Reads the dictionary (and checks that every key was used); InputError naming file:line:key.
+    static AgentProperties read(const Dictionary& d);
+    static AgentProperties readFile(const std::filesystem::path& file);
+};
+
+} // namespace dfdrl::rl

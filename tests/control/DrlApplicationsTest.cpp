@@ -1,0 +1,123 @@
+// dfTrain and dfEval end to end on the developed coarse flow with a small agent: outputs,
+// resuming a killed training, and the errors for bad input.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "PlantCase.hpp"
+
+using namespace dfdrl::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* smallAgent = R"(state:
+  type: dynamicFeature
+  history: 4
+sac:
+  actorHidden: [16, 16]
+  criticHidden: [16, 16]
+  batchSize: 16
+  warmupSteps: 10
+training:
+  episodes: EPISODES
+  environments: 2
+  checkpointInterval: 2
+  seed: 3
+)";
+
+fs::path trainingCase(const std::string& name, int episodes) {
+    const fs::path dir = copyOfDevelopedCase(name);
+    substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 4");
+    std::ofstream(dir / "constant/agentProperties")
+        << std::regex_replace(smallAgent, std::regex("EPISODES"), std::to_string(episodes));
+    return dir;
+}
+
+RunResult app(const std::string& name, const fs::path& dir, const std::string& options = "") {
+    return run((binDir / name).string() + " -case " + dir.string() + " " + options);
+}
+
+/// The learning curve without its wall-time column (which differs from run to run).
+std::vector<std::string> curveRows(const fs::path& dir) {
+    std::istringstream in(readFile(dir / "training/learningCurve.dat"));
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#')
+            rows.push_back(line.substr(0, line.rfind('\t')));
+    return rows;
+}
+
+} // namespace
+
+TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
+    const fs::path dir = trainingCase("train", 4);
+    const RunResult train = app("dfTrain", dir);
+    ASSERT_EQ(train.status, 0) << train.output;
+    EXPECT_NE(train.output.find("episode    4/4"), std::string::npos) << train.output;
+    EXPECT_NE(train.output.find("ETA"), std::string::npos);
+    EXPECT_EQ(curveRows(dir).size(), 4u);
+    EXPECT_TRUE(fs::exists(dir / "training/checkpoint"));
+    EXPECT_TRUE(fs::exists(dir / "training/policy"));
+    // The training wrote nothing into the case's own outputs.
+    EXPECT_FALSE(fs::exists(dir / "postProcessing/forceCoeffs/4"));
+
+    const RunResult eval = app("dfEval", dir, "-actions 6");
+    ASSERT_EQ(eval.status, 0) << eval.output;
+    EXPECT_NE(eval.output.find("drag reduction"), std::string::npos) << eval.output;
+    const fs::path out = dir / "evaluation";
+    EXPECT_TRUE(fs::exists(out / "4.15/U")); // 6 actions of 0.025 from t = 4
+    const std::string summary = readFile(out / "postProcessing/forceCoeffs/summary.dat");
+    EXPECT_NE(summary.find("dragReduction"), std::string::npos) << summary;
+    EXPECT_TRUE(fs::exists(out / "postProcessing/forceCoeffs/spectrum/psd.dat"));
+    const std::string forces = readFile(out / "postProcessing/forceCoeffs/4/coefficient.dat");
+    EXPECT_NE(forces.find("Qstar_jet1"), std::string::npos);
+}
+
+TEST(DrlApplications, KilledTrainingResumesAsIfUninterrupted) {
+    const fs::path straight = trainingCase("straight", 8);
+    ASSERT_EQ(app("dfTrain", straight).status, 0);
+
+    const fs::path killed = trainingCase("killed", 8);
+    const std::string command = (binDir / "dfTrain").string() + " -case " + killed.string() + " > /dev/null 2>&1 & echo $!";
+    const std::string pid = run(command).output;
+    // Kill it hard once a checkpoint is on disk (or it finished: then the resume has nothing to do).
+    for (int i = 0; i < 600 && !fs::exists(killed / "training/checkpoint"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    run("kill -9 " + pid);
+    run("sleep 0.2");
+    ASSERT_TRUE(fs::exists(killed / "training/checkpoint"));
+    const RunResult resumed = app("dfTrain", killed, "-resume");
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+    EXPECT_EQ(curveRows(killed), curveRows(straight));
+}
+
+TEST(DrlApplications, BadInputIsAClearError) {
+    const fs::path dir = trainingCase("bad", 2);
+    substituteInFile(dir / "constant/agentProperties", "batchSize", "batchSise");
+    RunResult r = app("dfTrain", dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("agentProperties:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("batchSize"), std::string::npos) << r.output; // did you mean
+    substituteInFile(dir / "constant/agentProperties", "batchSise", "batchSize");
+
+    r = app("dfTrain", dir, "-resume");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("no checkpoint"), std::string::npos) << r.output;
+
+    ASSERT_EQ(app("dfTrain", dir).status, 0);
+    // A truncated checkpoint.
+    const std::string bytes = readFile(dir / "training/checkpoint");
+    std::ofstream(dir / "training/checkpoint", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    r = app("dfTrain", dir, "-resume");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("training/checkpoint"), std::string::npos) << r.output;
+
+    // A policy trained on one sensor evaluated with four.
+    std::ofstream(dir / "constant/sensorProperties") << "layout: L_II\nN: 4\n";
+    r = app("dfEval", dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("policy"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("4"), std::string::npos) << r.output;
+}
