@@ -99,6 +99,10 @@ void DrlTraining::writeCheckpointAndPolicy() const {
 }
 
 void DrlTraining::record(const rl::EpisodeSummary& e) {
+    if (e.environment == 0) { // the round's times, once
+        throughput_.environmentSeconds += e.environmentSeconds;
+        throughput_.agentSeconds += e.agentSeconds;
+    }
     const auto mean = [&](const char* key) { return e.infoMeans.at(key); };
     const double cd = mean("Cd"), cl = mean("Cl");
     const double stdCl = std::sqrt(std::max(0.0, mean("ClSquared") - cl * cl));
@@ -121,6 +125,7 @@ long DrlTraining::run() {
     lastCheckpointAtStart_ = agent_->counters().episodes;
     const long target = properties_.training.episodes;
     const long first = agent_->counters().episodes;
+    const rl::SacAgent::Counters before = agent_->counters();
     std::vector<rl::Environment*> envs;
     for (auto& e : environments_)
         envs.push_back(e.get());
@@ -134,6 +139,8 @@ long DrlTraining::run() {
         log::info("checkpoint after {} episodes: {}", agent_->counters().episodes,
                   (output_ / "checkpoint").string());
     }
+    throughput_.envSteps = agent_->counters().envSteps - before.envSteps;
+    throughput_.updates = agent_->counters().updates - before.updates;
     return agent_->counters().episodes - first;
 }
 

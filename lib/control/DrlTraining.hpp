@@ -27,6 +27,14 @@
 
 namespace dfdrl {
 
+/// Where a training's wall time went (this run, not before a resume).
+struct TrainingThroughput {
+    long envSteps = 0;            // actions, over all environments
+    long updates = 0;             // SAC gradient steps
+    double environmentSeconds = 0.0; // stepping the flows (side by side)
+    double agentSeconds = 0.0;    // acting, lifting, remembering, learning
+};
+
 class DrlTraining {
 public:
     DrlTraining(const std::filesystem::path& caseDir, bool resume);
@@ -37,6 +45,8 @@ public:
     const rl::AgentProperties& properties() const { return properties_; }
     std::filesystem::path outputDir() const { return output_; }
     std::vector<std::string> describe() const;
+    const TrainingThroughput& throughput() const { return throughput_; }
+    int stepsPerAction() const { return environments_.front()->stepsPerAction(); }
 
 private:
     void writeCheckpointAndPolicy() const;
@@ -51,6 +61,7 @@ private:
     std::ofstream curve_;
     double wallOffset_ = 0.0; // wall time of the run before a resume
     double wallStart_ = 0.0;
+    TrainingThroughput throughput_;
     long lastCheckpointAtStart_ = 0; // the agent's episodes when this run started
 };
 

@@ -3,6 +3,8 @@
 #include <exception>
 #include <thread>
 
+#include "core/Timer.hpp"
+
 namespace dfdrl::rl {
 
 namespace {
@@ -59,10 +61,14 @@ void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& 
                                      static_cast<int>(i));
         }
         bool over = false;
+        double environmentSeconds = 0.0;
+        const double roundStart = wallTime();
         while (!over) {
             for (std::size_t i = 0; i < n; ++i)
                 actions[i] = agent.explore(states[i]);
+            const double stepStart = wallTime();
             stepSideBySide(envs, actions, steps);
+            environmentSeconds += wallTime() - stepStart;
             over = true;
             for (std::size_t i = 0; i < n; ++i) {
                 const StepResult& step = steps[i];
@@ -83,7 +89,10 @@ void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& 
                 over = ended;
             }
         }
+        const double roundSeconds = wallTime() - roundStart;
         for (EpisodeSummary& summary : summaries) {
+            summary.environmentSeconds = environmentSeconds;
+            summary.agentSeconds = roundSeconds - environmentSeconds;
             agent.countEpisode();
             summary.envSteps = agent.counters().envSteps;
             for (auto& [key, value] : summary.infoMeans)

@@ -35,6 +35,10 @@ struct EpisodeSummary {
     double episodeReturn = 0.0;
     std::optional<UpdateStats> lastUpdate;
     std::map<std::string, double> infoMeans; // mean over the episode's steps of each StepResult::info entry
+    // Wall time of the round this episode ran in: stepping the environments (side by side) and the
+    // agent's work (acting, lifting, learning), both in seconds.
+    double environmentSeconds = 0.0;
+    double agentSeconds = 0.0;
 };
 
 using EpisodeCallback = std::function<void(const EpisodeSummary&)>;
