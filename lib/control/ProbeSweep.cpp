@@ -1,0 +1,284 @@
+#include "control/ProbeSweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+#include <yaml-cpp/yaml.h>
+
+#include "control/FlowControlEnvironment.hpp"
+#include "core/Log.hpp"
+#include "core/Timer.hpp"
+#include "io/AtomicFile.hpp"
+#include "postProcessing/SensorLayout.hpp"
+
+namespace dfdrl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string emit(const YAML::Node& node) {
+    YAML::Emitter out;
+    out << YAML::Flow << node;
+    return out.c_str();
+}
+
+/// The layouts of one `layouts` item: a list value (theta, N) expands into one layout per value.
+std::vector<std::pair<std::string, YAML::Node>> expandLayout(const Dictionary& item) {
+    const YAML::Node& node = item.node();
+    std::string listKey;
+    for (const auto& kv : node)
+        if (kv.second.IsSequence() && kv.first.as<std::string>() != "points" && kv.first.as<std::string>() != "centre" &&
+            kv.first.as<std::string>() != "wallPatches") {
+            if (!listKey.empty())
+                throw item.error(kv.first.as<std::string>(), "only one key of a layout may list values");
+            listKey = kv.first.as<std::string>();
+        }
+    std::vector<std::pair<std::string, YAML::Node>> layouts;
+    if (listKey.empty()) {
+        layouts.emplace_back("", YAML::Clone(node));
+        return layouts;
+    }
+    for (const YAML::Node value : node[listKey]) {
+        YAML::Node one = YAML::Clone(node);
+        one[listKey] = YAML::Clone(value);
+        layouts.emplace_back(listKey + " " + value.as<std::string>(), one);
+    }
+    return layouts;
+}
+
+std::string entryName(const std::string& layout, const std::string& parameter, const std::string& state, long seed) {
+    std::string p = parameter;
+    p.erase(std::remove(p.begin(), p.end(), ' '), p.end());
+    return fmt::format("{}{}{}-{}-seed{}", layout, p.empty() ? "" : "-", p, state == "vanilla" ? "vanilla" : "DF", seed);
+}
+
+/// Means over the last `n` rows of columns of training/learningCurve.dat.
+SweepResult readResult(const fs::path& sub) {
+    std::ifstream in(sub / "training/learningCurve.dat");
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        std::istringstream s(line);
+        std::vector<double> v;
+        for (double x; s >> x;)
+            v.push_back(x);
+        if (v.size() >= 7)
+            rows.push_back(v);
+    }
+    if (rows.empty())
+        throw IOError(fmt::format("{}: no episodes in the learning curve", (sub / "training/learningCurve.dat").string()));
+    const std::size_t n = std::min<std::size_t>(10, rows.size());
+    SweepResult r;
+    for (std::size_t i = rows.size() - n; i < rows.size(); ++i) {
+        r.meanReturn += rows[i][3] / n; // columns: episode environment envSteps return Cd Cl stdCl ...
+        r.meanCd += rows[i][4] / n;
+        r.stdCl += rows[i][6] / n;
+    }
+    std::ifstream summary(sub / "evaluation/postProcessing/forceCoeffs/summary.dat");
+    bool found = false;
+    for (std::string key; summary >> key;) {
+        if (key == "dragReduction") {
+            summary >> r.dragReduction;
+            found = true;
+        }
+    }
+    if (!found)
+        throw IOError(fmt::format("{}: dfEval left no dragReduction in its summary", sub.string()));
+    return r;
+}
+
+void linkInto(const fs::path& target, const fs::path& link) {
+    fs::remove_all(link);
+    fs::create_directory_symlink(fs::relative(target, link.parent_path()), link);
+}
+
+/// The sub-case of `entry` (made once; a re-run keeps it and its training).
+fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan, double initialTime) {
+    const fs::path sub = parent / "sweep" / entry.name;
+    if (fs::exists(sub / "constant/agentProperties"))
+        return sub;
+    fs::create_directories(sub / "constant");
+    fs::remove_all(sub / "system");
+    fs::copy(parent / "system", sub / "system", fs::copy_options::recursive);
+    for (const char* file : {"transportProperties", "controlProperties"})
+        fs::copy_file(parent / "constant" / file, sub / "constant" / file, fs::copy_options::overwrite_existing);
+    linkInto(parent / "constant/polyMesh", sub / "constant/polyMesh");
+    const std::string time = CaseDirectory::timeName(initialTime);
+    linkInto(parent / time, sub / time);
+    fs::create_directories(sub / "postProcessing");
+    for (const auto& function : fs::directory_iterator(parent / "postProcessing"))
+        if (function.is_directory() && function.path().filename() != "sensorLayout")
+            linkInto(function.path(), sub / "postProcessing" / function.path().filename());
+    writeFileAtomically(sub / "constant/sensorProperties", "# written by probeSweep\n" + entry.sensorYaml + "\n");
+
+    YAML::Node agent = YAML::LoadFile((parent / "constant/agentProperties").string());
+    agent["state"]["type"] = entry.state;
+    if (entry.state == "vanilla") { // keys the vanilla state does not take
+        agent["state"].remove("history");
+        agent["state"].remove("actionScale");
+    }
+    agent["training"]["seed"] = entry.seed;
+    agent["training"]["environments"] = plan.environments;
+    if (plan.episodes > 0)
+        agent["training"]["episodes"] = plan.episodes;
+    YAML::Emitter out;
+    out << agent;
+    writeFileAtomically(sub / "constant/agentProperties", std::string("# written by probeSweep\n") + out.c_str() + "\n");
+    return sub;
+}
+
+std::string formatDuration(double seconds) {
+    const long s = std::lround(std::max(0.0, seconds));
+    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60) : fmt::format("{}m{:02d}s", s / 60, s % 60);
+}
+
+} // namespace
+
+SweepPlan SweepPlan::read(const fs::path& caseDir) {
+    const Dictionary d = Dictionary::readFile(CaseDirectory(caseDir).system("probeSweepDict"));
+    const Dictionary agent = Dictionary::readFile(CaseDirectory(caseDir).constant("agentProperties"));
+    long baseSeed = 0;
+    if (const auto training = agent.optionalSubDict("training"))
+        baseSeed = training->getOr<long>("seed", 0);
+    for (const std::string& key : agent.keys())
+        agent.ignore(key);
+
+    SweepPlan plan;
+    plan.parallel = d.getOr<int>("parallel", plan.parallel);
+    if (plan.parallel < 1)
+        throw d.error("parallel", "must be at least 1");
+    plan.environments = d.getOr<int>("environments", plan.environments);
+    if (plan.environments < 1)
+        throw d.error("environments", "must be at least 1");
+    plan.episodes = d.getOr<long>("episodes", 0);
+    plan.evaluationActions = d.getOr<long>("evaluationActions", 0);
+    const int repeats = d.getOr<int>("repeats", 1);
+    if (repeats < 1)
+        throw d.error("repeats", "must be at least 1");
+    std::vector<std::string> states = d.getOr<std::vector<std::string>>("states", {"dynamicFeature"});
+    for (const std::string& s : states)
+        if (s != "dynamicFeature" && s != "vanilla")
+            throw d.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
+    for (const Dictionary& item : d.dictList("layouts")) {
+        for (const auto& [parameter, node] : expandLayout(item)) {
+            const std::string yaml = emit(node);
+            try { // checked as constant/sensorProperties would be
+                const Dictionary one = Dictionary::fromString(yaml, item.file());
+                SensorLayout::read(one);
+                one.checkAllRead();
+            } catch (const InputError& e) {
+                throw InputError(item.location(), e.what());
+            }
+            for (const std::string& state : states)
+                for (int r = 0; r < repeats; ++r) {
+                    SweepEntry e;
+                    e.layout = node["layout"].as<std::string>();
+                    e.parameter = parameter;
+                    e.sensorYaml = yaml;
+                    e.state = state;
+                    e.seed = baseSeed + r;
+                    e.name = entryName(e.layout, parameter, state, e.seed);
+                    plan.entries.push_back(e);
+                }
+        }
+        for (const std::string& key : item.keys())
+            item.ignore(key);
+    }
+    d.checkAllRead();
+    return plan;
+}
+
+int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path& binDir) {
+    const auto [env, actuation] = readEnvironmentProperties(caseDir);
+    const double initialTime = env.initialTime ? *env.initialTime : CaseDirectory(caseDir).latestTime();
+    const fs::path sweepDir = caseDir / "sweep";
+    fs::create_directories(sweepDir);
+
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < plan.entries.size(); ++i)
+        if (!fs::exists(sweepDir / plan.entries[i].name / "result.dat"))
+            todo.push_back(i);
+    log::info("probeSweep: {} entries, {} finished before, {} to run, {} at a time", plan.entries.size(),
+              plan.entries.size() - todo.size(), todo.size(), plan.parallel);
+
+    std::mutex mutex;
+    std::atomic<std::size_t> next{0};
+    int finished = 0;
+    std::string failure;
+    const double start = wallTime();
+    const auto writeSummary = [&] { // under the mutex
+        std::string text = "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
+                           "dfEval's drag reduction [%]\n# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl"
+                           "\tdragReduction\n";
+        for (const SweepEntry& e : plan.entries) {
+            const fs::path sub = sweepDir / e.name;
+            if (!fs::exists(sub / "result.dat"))
+                continue;
+            const SweepResult r = readResult(sub);
+            text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\n", e.name, e.layout,
+                                e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn,
+                                r.stdCl, r.dragReduction);
+        }
+        writeFileAtomically(sweepDir / "summary.dat", text);
+    };
+    const auto worker = [&] {
+        for (std::size_t k; (k = next++) < todo.size();) {
+            const SweepEntry& entry = plan.entries[todo[k]];
+            fs::path sub;
+            {
+                std::lock_guard lock(mutex);
+                if (!failure.empty())
+                    return;
+                sub = prepareSubCase(caseDir, entry, plan, initialTime);
+            }
+            const bool resume = fs::exists(sub / "training/checkpoint");
+            const std::string train = fmt::format("'{}' -case '{}' {} > '{}' 2>&1", (binDir / "dfTrain").string(),
+                                                  sub.string(), resume ? "-resume" : "", (sub / "log.dfTrain").string());
+            const std::string eval =
+                fmt::format("'{}' -case '{}' {} > '{}' 2>&1", (binDir / "dfEval").string(), sub.string(),
+                            plan.evaluationActions > 0 ? fmt::format("-actions {}", plan.evaluationActions) : "",
+                            (sub / "log.dfEval").string());
+            const double t0 = wallTime();
+            const bool ok = std::system(train.c_str()) == 0 && std::system(eval.c_str()) == 0;
+            std::lock_guard lock(mutex);
+            if (!ok) {
+                failure = fmt::format("entry {} failed: see {} and {}", entry.name, (sub / "log.dfTrain").string(),
+                                      (sub / "log.dfEval").string());
+                return;
+            }
+            writeFileAtomically(sub / "result.dat", "finished\n");
+            writeSummary();
+            ++finished;
+            const SweepResult r = readResult(sub);
+            const double elapsed = wallTime() - start;
+            log::info("[{}/{}] {}: drag reduction {:.2f} %, last-10 mean Cd {:.4f}, std Cl {:.3f} ({}{})  ETA {}",
+                      finished, todo.size(), entry.name, r.dragReduction, r.meanCd, r.stdCl,
+                      formatDuration(wallTime() - t0), resume ? ", resumed" : "",
+                      formatDuration(elapsed / finished * static_cast<double>(todo.size() - finished)));
+        }
+    };
+    std::vector<std::thread> workers;
+    for (int i = 0; i < plan.parallel; ++i)
+        workers.emplace_back(worker);
+    for (std::thread& w : workers)
+        w.join();
+    {
+        std::lock_guard lock(mutex);
+        writeSummary();
+    }
+    if (!failure.empty())
+        throw Error(failure);
+    log::info("summary: {}", (sweepDir / "summary.dat").string());
+    return finished;
+}
+
+} // namespace dfdrl
