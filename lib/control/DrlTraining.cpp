@@ -17,10 +17,6 @@ const char* curveHeader =
     "# dragReduction = 100 (1 - Cd / Cd_baseline); stdCl from the time steps of the episode\n"
     "# episode\tenvironment\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
 
-std::string formatDuration(double seconds) {
-    const long s = std::lround(std::max(0.0, seconds));
-    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60) : fmt::format("{}m{:02d}s", s / 60, s % 60);
-}
 
 } // namespace
 
@@ -112,8 +108,10 @@ void DrlTraining::record(const rl::EpisodeSummary& e) {
     curve_ << fmt::format("{}\t{}\t{}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.6g}\t{:.1f}\n", e.episode,
                           e.environment, e.envSteps, e.episodeReturn, cd, cl, stdCl, mean("ClAbs"), reduction, wall);
     curve_.flush();
-    const long done = e.episode + 1, total = properties_.training.episodes;
-    const double perEpisode = (wallTime() - wallStart_) / std::max(1L, done - lastCheckpointAtStart_);
+    // A round's episodes end together: count whole rounds for the rate.
+    const long n = properties_.training.environments, done = e.episode + 1, total = properties_.training.episodes;
+    const long roundsDone = (e.episode - firstEpisode_) / n + 1;
+    const double perEpisode = (wallTime() - wallStart_) / static_cast<double>(roundsDone * n);
     log::info("episode {:>4}/{} env {}  return {:+8.3f}  Cd {:.4f} (drag {:+.1f} %)  std Cl {:.3f}  |Cl| {:.3f}  "
               "{:.1f} s/episode  ETA {}",
               done, total, e.environment, e.episodeReturn, cd, -reduction, stdCl, mean("ClAbs"), perEpisode,
@@ -122,7 +120,7 @@ void DrlTraining::record(const rl::EpisodeSummary& e) {
 
 long DrlTraining::run() {
     wallStart_ = wallTime();
-    lastCheckpointAtStart_ = agent_->counters().episodes;
+    firstEpisode_ = agent_->counters().episodes;
     const long target = properties_.training.episodes;
     const long first = agent_->counters().episodes;
     const rl::SacAgent::Counters before = agent_->counters();

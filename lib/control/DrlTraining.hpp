@@ -62,7 +62,7 @@ private:
     double wallOffset_ = 0.0; // wall time of the run before a resume
     double wallStart_ = 0.0;
     TrainingThroughput throughput_;
-    long lastCheckpointAtStart_ = 0; // the agent's episodes when this run started
+    long firstEpisode_ = 0; // the agent's episodes when this run started
 };
 
 } // namespace dfdrl

@@ -136,10 +136,6 @@ fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const S
     return sub;
 }
 
-std::string formatDuration(double seconds) {
-    const long s = std::lround(std::max(0.0, seconds));
-    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60) : fmt::format("{}m{:02d}s", s / 60, s % 60);
-}
 
 } // namespace
 

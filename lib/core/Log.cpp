@@ -1,7 +1,9 @@
 #include "core/Log.hpp"
 #include "core/Timer.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 
 namespace dfdrl {
@@ -27,5 +29,10 @@ void writeWarning(const std::string& line) {
     std::fputs(("Warning: " + line + "\n").c_str(), stderr);
 }
 } // namespace log
+
+std::string formatDuration(double seconds) {
+    const long s = std::lround(std::max(0.0, seconds));
+    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60) : fmt::format("{}m{:02d}s", s / 60, s % 60);
+}
 
 } // namespace dfdrl

@@ -45,5 +45,7 @@ private:
 };
 
 double wallTime(); // seconds since an arbitrary start, for ETAs and banners
+/// A duration for progress lines: "4m07s", "1h02m".
+std::string formatDuration(double seconds);
 
 } // namespace dfdrl
