@@ -66,12 +66,24 @@ FvGeometry::FvGeometry(const PolyMesh& mesh) : mesh_(mesh) {
             if (!solD[k])
                 Minv[c](k, k) = 0.0; // no gradient in unresolved directions
     }
-    lsOwner_.resize(nI);
-    lsNeighbour_.resize(nI);
+    const Label n = mesh.nCells();
+    lsStart_.assign(n + 1, 0);
     for (Label f = 0; f < nI; ++f) {
-        const Vector d = C[nei[f]] - C[own[f]];
-        lsOwner_[f] = Minv[own[f]] * d / d.squaredNorm();
-        lsNeighbour_[f] = Minv[nei[f]] * (-d) / d.squaredNorm();
+        ++lsStart_[own[f] + 1];
+        ++lsStart_[nei[f] + 1];
+    }
+    for (Label c = 0; c < n; ++c)
+        lsStart_[c + 1] += lsStart_[c];
+    lsNeighbours_.resize(2 * nI);
+    lsCoefficients_.resize(2 * nI);
+    std::vector<Label> next(lsStart_.begin(), lsStart_.end() - 1);
+    for (Label f = 0; f < nI; ++f) {
+        const Label P = own[f], N = nei[f];
+        const Vector d = C[N] - C[P];
+        lsNeighbours_[next[P]] = N;
+        lsCoefficients_[next[P]++] = Minv[P] * d / d.squaredNorm();
+        lsNeighbours_[next[N]] = P;
+        lsCoefficients_[next[N]++] = Minv[N] * (-d) / d.squaredNorm();
     }
     lsBoundary_.resize(activeBoundary_.size());
     for (std::size_t i = 0; i < activeBoundary_.size(); ++i) {

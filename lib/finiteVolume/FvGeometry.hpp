@@ -38,10 +38,13 @@ public:
     };
     const std::vector<BoundaryFace>& activeBoundaryFaces() const { return activeBoundary_; }
 
-    /// Least-squares gradient stencil vectors: owner and neighbour side of internal faces,
-    /// then one per active boundary face, such that  grad_P = Σ c (φ_other − φ_P).
-    const std::vector<Vector>& lsOwner() const { return lsOwner_; }
-    const std::vector<Vector>& lsNeighbour() const { return lsNeighbour_; }
+    /// Least-squares gradient stencils such that  grad_P = Σ c (φ_other − φ_P):  cell P's
+    /// neighbours are lsNeighbours()[lsStart()[P] .. lsStart()[P + 1]) with the vectors
+    /// lsCoefficients() at the same positions (cell by cell, so that a gradient is gathered and
+    /// written once per cell), then one vector per active boundary face in lsBoundary().
+    const std::vector<Label>& lsStart() const { return lsStart_; }
+    const std::vector<Label>& lsNeighbours() const { return lsNeighbours_; }
+    const std::vector<Vector>& lsCoefficients() const { return lsCoefficients_; }
     const std::vector<Vector>& lsBoundary() const { return lsBoundary_; }
 
 private:
@@ -52,7 +55,8 @@ private:
     bool orthogonal_ = true;
     double maxNonOrthDeg_ = 0.0;
     std::vector<BoundaryFace> activeBoundary_;
-    std::vector<Vector> lsOwner_, lsNeighbour_, lsBoundary_;
+    std::vector<Label> lsStart_, lsNeighbours_;
+    std::vector<Vector> lsCoefficients_, lsBoundary_;
 };
 
 } // namespace dfdrl

@@ -1,5 +1,7 @@
 #include "finiteVolume/Gradient.hpp"
 
+#include <cassert>
+
 #include "core/Error.hpp"
 
 namespace dfdrl {
@@ -12,6 +14,35 @@ GradientScheme gradientSchemeFromName(const std::string& name) {
     throw InputError(fmt::format("unknown gradient scheme '{}'; valid choices are: leastSquares, Gauss linear", name));
 }
 
+namespace {
+
+// Σ c (φ_N − φ_P) over cell P's neighbours for all NC components at once, gathered cell by cell:
+// each row is written once, with no zeroing pass and no scatter.
+template <int NC>
+void gatherLeastSquares(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool* resolved, double* g) {
+    const auto& start = geo.lsStart();
+    const auto& nb = geo.lsNeighbours();
+    const auto& coef = geo.lsCoefficients();
+    for (Label P = 0; P < geo.nCells(); ++P) {
+        Vector sum[NC];
+        double phiP[NC];
+        for (int c = 0; c < NC; ++c) {
+            sum[c].setZero();
+            phiP[c] = phi(P, c);
+        }
+        for (Label e = start[P]; e < start[P + 1]; ++e) {
+            const Label N = nb[e];
+            for (int c = 0; c < NC; ++c)
+                if (resolved[c])
+                    sum[c] += coef[e] * (phi(N, c) - phiP[c]);
+        }
+        for (int c = 0; c < NC; ++c)
+            Eigen::Map<Vector>(g + (P * NC + c) * 3) = sum[c];
+    }
+}
+
+} // namespace
+
 void cellGradient(const FvGeometry& geo, const VolField& field, GradientScheme scheme, CellGradients& grad) {
     const PolyMesh& mesh = geo.mesh();
     const int nc = field.nComponents();
@@ -19,39 +50,34 @@ void cellGradient(const FvGeometry& geo, const VolField& field, GradientScheme s
     const Eigen::MatrixXd& phiB = field.boundary();
     const auto& own = mesh.owner();
     const auto& nei = mesh.neighbour();
-    const Label nI = mesh.nInternalFaces();
-    grad.setZero(mesh.nCells(), 3 * nc);
-
-    // Vector components along directions the mesh does not resolve (z in 2D) stay zero: skip them.
-    std::vector<int> comps;
-    for (int c = 0; c < nc; ++c)
-        if (nc == 1 || mesh.solutionDirections()[c])
-            comps.push_back(c);
+    const Label n = mesh.nCells(), nI = mesh.nInternalFaces();
 
     if (scheme == GradientScheme::leastSquares) {
-        const auto& cO = geo.lsOwner();
-        const auto& cN = geo.lsNeighbour();
+        // Vector components along directions the mesh does not resolve (z in 2D) stay zero.
+        assert(nc == 1 || nc == 3);
+        bool resolved[3];
+        for (int c = 0; c < nc; ++c)
+            resolved[c] = nc == 1 || mesh.solutionDirections()[c];
+        grad.resize(n, 3 * nc);
         double* g = grad.data(); // row-major: cell P's gradient of component c at g + P·3nc + 3c
         const int stride = 3 * nc;
-        for (Label f = 0; f < nI; ++f) {
-            const Label P = own[f], N = nei[f];
-            for (int c : comps) {
-                const double diff = phi(N, c) - phi(P, c);
-                Eigen::Map<Vector>(g + P * stride + 3 * c) += cO[f] * diff;
-                Eigen::Map<Vector>(g + N * stride + 3 * c) -= cN[f] * diff;
-            }
-        }
+        if (nc == 1)
+            gatherLeastSquares<1>(geo, phi, resolved, g);
+        else
+            gatherLeastSquares<3>(geo, phi, resolved, g);
         const auto& active = geo.activeBoundaryFaces();
         const auto& cB = geo.lsBoundary();
         for (std::size_t i = 0; i < active.size(); ++i) {
             const Label f = active[i].face, P = own[f];
-            for (int c : comps)
-                Eigen::Map<Vector>(g + P * stride + 3 * c) += cB[i] * (phiB(f - nI, c) - phi(P, c));
+            for (int c = 0; c < nc; ++c)
+                if (resolved[c])
+                    Eigen::Map<Vector>(g + P * stride + 3 * c) += cB[i] * (phiB(f - nI, c) - phi(P, c));
         }
         return;
     }
 
     // Gauss linear: (1/V) Σ φ_f S_f
+    grad.setZero(n, 3 * nc);
     const auto& S = mesh.faceAreas();
     const auto& w = geo.weights();
     for (Label f = 0; f < nI; ++f) {

@@ -93,6 +93,8 @@ void IncompressibleFlow::buildMatrices() {
     // Velocity: components with identical boundary weights share one factorisation.
     componentGroups_.clear();
     velocitySolvers_.clear();
+    groupRhs_.clear();
+    groupSolution_.clear();
     for (int c : components_) {
         bool placed = false;
         for (auto& g : componentGroups_)
@@ -109,6 +111,8 @@ void IncompressibleFlow::buildMatrices() {
         auto solver = linearSolvers().create(settings_.velocitySolver.solver, {}, settings_.velocitySolver);
         solver->setMatrix(assembleDiffusionMatrix(geo_, 0.5 * settings_.nu, massDiag, U_, g.front()));
         velocitySolvers_.push_back(std::move(solver));
+        groupRhs_.emplace_back(n, g.size());
+        groupSolution_.emplace_back(n, g.size());
     }
 
     Eigen::VectorXd refDiag = Eigen::VectorXd::Zero(n);
@@ -144,65 +148,46 @@ void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
     haveOld_ = true;
 }
 
-void IncompressibleFlow::convectionTerm(const Eigen::MatrixXd& U, const Eigen::MatrixXd& Ub,
-                                        const Eigen::VectorXd& phi, Eigen::MatrixXd& C) {
+template <bool upwind, bool nonOrth>
+void IncompressibleFlow::explicitFaceTerms() {
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
     const auto& w = geo_.weights();
-    C.setZero();
-    if (settings_.convection == "linear") {
-        for (Label f = 0; f < nI; ++f) {
-            const Label P = own[f], N = nei[f];
-            for (int c : components_) {
-                const double flux = phi[f] * (w[f] * U(P, c) + (1.0 - w[f]) * U(N, c));
-                C(P, c) += flux;
-                C(N, c) -= flux;
-            }
-        }
-    } else { // linearUpwind: upwind value extrapolated with the upwind cell's gradient
-        if (geo_.isOrthogonal())
-            cellGradient(geo_, U_, settings_.gradient, gradU_);
-        const auto& Cc = mesh_.cellCentres();
-        const auto& Cf = mesh_.faceCentres();
-        for (Label f = 0; f < nI; ++f) {
-            const Label P = own[f], N = nei[f];
-            const Label up = phi[f] >= 0 ? P : N;
-            const Vector r = Cf[f] - Cc[up];
-            for (int c : components_) {
-                const double uf = U(up, c) + gradU_(up, 3 * c) * r.x() + gradU_(up, 3 * c + 1) * r.y() +
-                                  gradU_(up, 3 * c + 2) * r.z();
-                C(P, c) += phi[f] * uf;
-                C(N, c) -= phi[f] * uf;
-            }
-        }
-    }
-    for (const auto& b : geo_.activeBoundaryFaces()) {
-        const Label f = b.face;
-        for (int c : components_)
-            C(own[f], c) += phi[f] * Ub(f - nI, c);
-    }
-}
-
-void IncompressibleFlow::addLaplacian(const Eigen::MatrixXd& cells, const CellGradients* grad, double gammaCompact, double gammaNonOrth,
-                                      Eigen::MatrixXd& out) const {
-    const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
-    const Label nI = mesh_.nInternalFaces();
     const auto& a = geo_.deltaCoeffs();
     const auto& k = geo_.nonOrthCorrection();
+    const auto& Cc = mesh_.cellCentres();
+    const auto& Cf = mesh_.faceCentres();
+    const Eigen::MatrixXd& U = U_.cells();
+    const Eigen::MatrixXd& Ub = U_.boundary();
+    const double gammaCompact = 0.5 * settings_.nu, gammaNonOrth = settings_.nu;
+    conv_.setZero();
+    rhsU_.setZero();
+    // One pass over the faces for both: the convective flux φ_f u_f and the diffusive flux
+    // γc a_f (u_N − u_P) + γn k_f·(∇u)_f of each component.
     for (Label f = 0; f < nI; ++f) {
         const Label P = own[f], N = nei[f];
+        const Label up = phi_[f] >= 0 ? P : N;
         for (int c : components_) {
-            double flux = gammaCompact * a[f] * (cells(N, c) - cells(P, c));
-            if (grad)
-                flux += gammaNonOrth * nonOrthFlux(f, *grad, c);
-            out(P, c) += flux;
-            out(N, c) -= flux;
+            double uf;
+            if constexpr (upwind) { // upwind value extrapolated with the upwind cell's gradient
+                const Eigen::Map<const Vector> g(gradU_.data() + up * gradU_.cols() + 3 * c);
+                uf = U(up, c) + g.dot(Cf[f] - Cc[up]);
+            } else {
+                uf = w[f] * U(P, c) + (1.0 - w[f]) * U(N, c);
+            }
+            const double conv = phi_[f] * uf;
+            conv_(P, c) += conv;
+            conv_(N, c) -= conv;
+            double diff = gammaCompact * a[f] * (U(N, c) - U(P, c));
+            if constexpr (nonOrth)
+                diff += gammaNonOrth * nonOrthFlux(f, gradU_, c);
+            rhsU_(P, c) += diff;
+            rhsU_(N, c) -= diff;
         }
     }
-    // Boundary faces: only the prescribed part (w) carries a diffusive flux, with its own
-    // non-orthogonal correction  w [a_b (u_ref − u_P) + k_b·∇u_P];  a zero-gradient part has none.
+    // Boundary faces: convection with the face value; only the prescribed part (w) carries a
+    // diffusive flux, with its own non-orthogonal correction  w [a_b (u_ref − u_P) + k_b·∇u_P].
     for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi) {
         const BoundaryCondition* bc = U_.condition(pi);
         if (!bc)
@@ -211,14 +196,16 @@ void IncompressibleFlow::addLaplacian(const Eigen::MatrixXd& cells, const CellGr
         for (Label i = 0; i < patch.size; ++i) {
             const Label f = patch.start + i, P = own[f];
             for (int c : components_) {
+                conv_(P, c) += phi_[f] * Ub(f - nI, c);
                 const double wc = bc->valueFraction()(i, c);
                 if (wc == 0.0)
                     continue;
-                double flux = gammaCompact * a[f] * wc * (bc->refValue()(i, c) - cells(P, c));
-                if (grad)
-                    flux += gammaNonOrth * wc *
-                            (k[f][0] * (*grad)(P, 3 * c) + k[f][1] * (*grad)(P, 3 * c + 1) + k[f][2] * (*grad)(P, 3 * c + 2));
-                out(P, c) += flux;
+                double diff = gammaCompact * a[f] * wc * (bc->refValue()(i, c) - U(P, c));
+                if constexpr (nonOrth) {
+                    const Eigen::Map<const Vector> g(gradU_.data() + P * gradU_.cols() + 3 * c);
+                    diff += gammaNonOrth * wc * k[f].dot(g);
+                }
+                rhsU_(P, c) += diff;
             }
         }
     }
@@ -232,16 +219,22 @@ void IncompressibleFlow::predictVelocity() {
     // Explicit terms at tⁿ: convection (Adams–Bashforth) and half the diffusion.
     {
         ScopedTimer t(timers_["explicit terms"]);
-        convectionTerm(U_.cells(), U_.boundary(), phi_, conv_);
+        // On a non-orthogonal mesh gradU_ holds ∇uⁿ (evaluateVelocityBoundary); linearUpwind needs it too.
+        const bool nonOrth = !geo_.isOrthogonal(), upwind = settings_.convection == "linearUpwind";
+        if (upwind && !nonOrth)
+            cellGradient(geo_, U_, settings_.gradient, gradU_);
+        // conv_ = C(uⁿ); rhsU_ = ν/2 ∇²uⁿ with the non-orthogonal part of the implicit half lagged
+        // to tⁿ (so ν in all)
+        if (upwind)
+            nonOrth ? explicitFaceTerms<true, true>() : explicitFaceTerms<true, false>();
+        else
+            nonOrth ? explicitFaceTerms<false, true>() : explicitFaceTerms<false, false>();
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
         cellGradient(geo_, p_, settings_.gradient, gradP_);
-        const bool nonOrth = !geo_.isOrthogonal(); // then gradU_ holds ∇uⁿ (evaluateVelocityBoundary)
         for (Label P = 0; P < n; ++P)
             for (int c : components_)
-                rhsU_(P, c) = V[P] / dt * U_.cells()(P, c) - c0 * conv_(P, c) - c1 * convOld_(P, c) -
-                              V[P] * gradP_(P, c);
-        // ν/2 ∇²uⁿ, and the non-orthogonal part of the implicit half lagged to tⁿ (so ν in all)
-        addLaplacian(U_.cells(), nonOrth ? &gradU_ : nullptr, 0.5 * nu, nu, rhsU_);
+                rhsU_(P, c) += V[P] / dt * U_.cells()(P, c) - c0 * conv_(P, c) - c1 * convOld_(P, c) -
+                               V[P] * gradP_(P, c);
     }
 
     // Boundary values at tⁿ⁺¹ enter the implicit half.
@@ -263,7 +256,8 @@ void IncompressibleFlow::predictVelocity() {
     ScopedTimer t(timers_["momentum solve"]);
     for (std::size_t g = 0; g < componentGroups_.size(); ++g) {
         const auto& comps = componentGroups_[g];
-        Eigen::MatrixXd B(n, comps.size()), X(n, comps.size());
+        Eigen::MatrixXd& B = groupRhs_[g];
+        Eigen::MatrixXd& X = groupSolution_[g];
         for (std::size_t j = 0; j < comps.size(); ++j) {
             B.col(j) = rhsU_.col(comps[j]);
             X.col(j) = U_.cells().col(comps[j]);
@@ -292,6 +286,7 @@ void IncompressibleFlow::computePredictedFluxes() {
         if (const BoundaryCondition* bc = U_.condition(pi))
             bc->evaluate(Ustar_, UstarB_.middleRows(bc->patch().start - nI, bc->size()));
 
+    divStar_.setZero();
     // Rhie–Chow: the face flux of u* with the cell pressure gradient swapped for the compact
     // face one,  φ* = ū*_f·S + Δt a_f [ (∇p)‾_f·d − (p_N − p_P) ].
     for (Label f = 0; f < nI; ++f) {
@@ -303,6 +298,8 @@ void IncompressibleFlow::computePredictedFluxes() {
             gd += (w[f] * gradP_(P, c) + (1.0 - w[f]) * gradP_(N, c)) * d[c];
         }
         phiStar_[f] = uS + dt * a[f] * (gd - (p(N, 0) - p(P, 0)));
+        divStar_[P] += phiStar_[f];
+        divStar_[N] -= phiStar_[f];
     }
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
@@ -318,11 +315,6 @@ void IncompressibleFlow::computePredictedFluxes() {
         } else {
             phiStar_[f] = uS; // velocity prescribed: the flux is final
         }
-    }
-    divStar_.setZero();
-    for (Label f = 0; f < nI; ++f) {
-        divStar_[own[f]] += phiStar_[f];
-        divStar_[nei[f]] -= phiStar_[f];
     }
     for (const auto& b : geo_.activeBoundaryFaces())
         divStar_[own[b.face]] += phiStar_[b.face];
@@ -415,7 +407,10 @@ void IncompressibleFlow::checkDivergence() {
     const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
     const auto& V = mesh_.cellVolumes();
-    Eigen::VectorXd sumPhi = Eigen::VectorXd::Zero(n), net = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd& sumPhi = sumAbsPhi_;
+    Eigen::VectorXd& net = netPhi_;
+    sumPhi.setZero(n);
+    net.setZero(n);
     for (Label f = 0; f < nI; ++f) {
         const double af = std::abs(phi_[f]);
         sumPhi[own[f]] += af;
@@ -470,7 +465,7 @@ const StepReport& IncompressibleFlow::advance() {
     computePredictedFluxes();
     solvePressureCorrection();
     correct(true);
-    convOld_ = conv_;
+    convOld_.swap(conv_); // conv_ is recomputed from scratch next step
     haveOld_ = true;
     time_ += settings_.deltaT;
     ++timeIndex_;

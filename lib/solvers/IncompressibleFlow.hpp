@@ -88,8 +88,6 @@ public:
 
 private:
     void buildMatrices();
-    void convectionTerm(const Eigen::MatrixXd& U, const Eigen::MatrixXd& Ub, const Eigen::VectorXd& phi,
-                        Eigen::MatrixXd& C);
     void predictVelocity();
     void computePredictedFluxes();
     void solvePressureCorrection();
@@ -99,11 +97,12 @@ private:
     // way after every step and on (re)start so that a restart continues bit for bit.
     void evaluateVelocityBoundary();
 
-    // Normal-gradient flux  Σ_f γ [a_f (φ_N − φ_P) + k_f·(∇φ)_f]  into each cell (diffusion of U components).
+    // k_f·(∇φ)_f of one component on an internal face, the face gradient interpolated from the cells.
     inline double nonOrthFlux(Label face, const CellGradients& grad, int component) const;
-    // Adds  Σ_f [γc a_f (φ_N − φ_P) + γn k_f·(∇φ)_f]  of each solved component to out (per cell).
-    void addLaplacian(const Eigen::MatrixXd& cells, const CellGradients* grad,
-                      double gammaCompact, double gammaNonOrth, Eigen::MatrixXd& out) const;
+    // conv_ = C(uⁿ) = Σ_f φ_f u_f and rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
+    // solved component, in one pass over the faces (upwind: linearUpwind; nonOrth: k_f ≠ 0).
+    template <bool upwind, bool nonOrth>
+    void explicitFaceTerms();
 
     const PolyMesh& mesh_;
     FvGeometry geo_;
@@ -124,6 +123,8 @@ private:
     Eigen::MatrixXd rhsU_, Ustar_, UstarB_;
     Eigen::VectorXd phiStar_, divStar_, rhsP_;
     Eigen::MatrixXd dpSol_;
+    std::vector<Eigen::MatrixXd> groupRhs_, groupSolution_; // per velocity solver: its components' columns
+    Eigen::VectorXd sumAbsPhi_, netPhi_;                   // per cell: Σ|φ| and Σφ (checkDivergence)
 
     // solvers: one per distinct velocity-component matrix, one for δp
     std::vector<int> components_;                      // solved components (2 in 2D)

@@ -1,0 +1,58 @@
+// Cell gradients (finiteVolume/Gradient.hpp): least squares is exact for a linear field on any
+// mesh, boundary cells included, and leaves the directions a 2D mesh does not resolve at zero.
+#include <gtest/gtest.h>
+
+#include "finiteVolume/Gradient.hpp"
+#include "finiteVolume/StandardConditions.hpp"
+#include "mesh/BoxMesh.hpp"
+
+using namespace dfdrl;
+
+namespace {
+
+void expectExactOnLinearField(const BoxMeshSettings& s) {
+    const PolyMesh mesh = buildBoxMesh(s);
+    const FvGeometry geo(mesh);
+    const Eigen::Matrix3d G{{1.0, -2.0, 0.0}, {0.5, 3.0, 0.0}, {7.0, 7.0, 7.0}}; // row c: ∇ of component c
+    VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
+    for (Label c = 0; c < mesh.nCells(); ++c)
+        U.cells().row(c) = (G * mesh.cellCentres()[c]).transpose();
+    for (Label i = 0; i < static_cast<Label>(mesh.patches().size()); ++i) {
+        const Patch& patch = mesh.patches()[i];
+        if (patch.type == "empty")
+            continue;
+        U.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 3));
+        for (Label f = patch.start; f < patch.end(); ++f)
+            U.boundary().row(f - mesh.nInternalFaces()) = (G * mesh.faceCentres()[f]).transpose();
+    }
+    CellGradients grad;
+    cellGradient(geo, U, GradientScheme::leastSquares, grad);
+    ASSERT_EQ(grad.rows(), mesh.nCells());
+    ASSERT_EQ(grad.cols(), 9);
+    for (Label c = 0; c < mesh.nCells(); ++c)
+        for (int k = 0; k < 3; ++k)
+            for (int d = 0; d < 3; ++d) {
+                const double expected = k < 2 && d < 2 ? G(k, d) : 0.0; // z is not resolved in 2D
+                EXPECT_NEAR(grad(c, 3 * k + d), expected, 1e-9) << "cell " << c << " d" << k << "/dx" << d;
+            }
+}
+
+} // namespace
+
+TEST(Gradient, LeastSquaresExactOnDistortedHexes) {
+    BoxMeshSettings s;
+    s.nx = 7;
+    s.ny = 5;
+    s.distortion = 0.05;
+    expectExactOnLinearField(s);
+}
+
+TEST(Gradient, LeastSquaresExactOnRandomPrisms) {
+    BoxMeshSettings s;
+    s.nx = 6;
+    s.ny = 6;
+    s.randomDistortion = true;
+    s.distortion = 0.1;
+    s.triangles = true;
+    expectExactOnLinearField(s);
+}
