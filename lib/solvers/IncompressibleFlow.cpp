@@ -64,7 +64,6 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     phiStar_.setZero(mesh.nFaces());
     divStar_.setZero(n);
     rhsP_.setZero(n);
-    dpSol_.setZero(n, 1);
     gradDp_.setZero(n, 3);
 
     kOwner_.resize(mesh.nInternalFaces());
@@ -349,15 +348,13 @@ void IncompressibleFlow::solvePressureCorrection() {
                     rhsP_[own[b.face]] += k[b.face][c] * gradDp_(own[b.face], c);
     };
     assembleRhs();
-    pressureSolver_->solve(rhsP_, dpSol_);
+    pressureSolver_->solve(rhsP_, dp_.cells());
     for (int corr = 0; corr < nCorr; ++corr) {
-        dp_.cells() = dpSol_;
         dp_.evaluateBoundary();
         cellGradient(geo_, dp_, settings_.gradient, gradDp_);
         assembleRhs();
-        pressureSolver_->solve(rhsP_, dpSol_);
+        pressureSolver_->solve(rhsP_, dp_.cells());
     }
-    dp_.cells() = dpSol_;
     dp_.evaluateBoundary();
 }
 
@@ -374,22 +371,31 @@ void IncompressibleFlow::correct(bool updatePressure) {
     const bool nonOrth = !geo_.isOrthogonal();
 
     cellGradient(geo_, dp_, settings_.gradient, gradDp_);
+    // The new fluxes, and per cell Σ|φ| and Σφ for checkDivergence() in the same pass.
+    sumAbsPhi_.setZero(mesh_.nCells());
+    netPhi_.setZero(mesh_.nCells());
     for (Label f = 0; f < nI; ++f) {
         const Label P = own[f], N = nei[f];
         const double G = a[f] * (dp(N, 0) - dp(P, 0)) + (nonOrth ? nonOrthFlux(f, gradDp_, 0) : 0.0);
         phi_[f] = phiStar_[f] - dt * G;
+        const double absPhi = std::abs(phi_[f]);
+        sumAbsPhi_[P] += absPhi;
+        sumAbsPhi_[N] += absPhi;
+        netPhi_[P] += phi_[f];
+        netPhi_[N] -= phi_[f];
     }
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
-        if (!pressureFixedPatch_[b.patch]) {
-            phi_[f] = phiStar_[f];
-            continue;
+        phi_[f] = phiStar_[f];
+        if (pressureFixedPatch_[b.patch]) {
+            double G = a[f] * (dpb(f - nI, 0) - dp(P, 0));
+            if (nonOrth)
+                for (int c : components_)
+                    G += k[f][c] * gradDp_(P, c);
+            phi_[f] -= dt * G;
         }
-        double G = a[f] * (dpb(f - nI, 0) - dp(P, 0));
-        if (nonOrth)
-            for (int c : components_)
-                G += k[f][c] * gradDp_(P, c);
-        phi_[f] = phiStar_[f] - dt * G;
+        sumAbsPhi_[P] += std::abs(phi_[f]);
+        netPhi_[P] += phi_[f];
     }
     for (int c : components_)
         U_.cells().col(c) = Ustar_.col(c) - dt * gradDp_.col(c);
@@ -403,25 +409,9 @@ void IncompressibleFlow::correct(bool updatePressure) {
 
 void IncompressibleFlow::checkDivergence() {
     const Label n = mesh_.nCells();
-    const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
-    const Label nI = mesh_.nInternalFaces();
     const auto& V = mesh_.cellVolumes();
-    Eigen::VectorXd& sumPhi = sumAbsPhi_;
-    Eigen::VectorXd& net = netPhi_;
-    sumPhi.setZero(n);
-    net.setZero(n);
-    for (Label f = 0; f < nI; ++f) {
-        const double af = std::abs(phi_[f]);
-        sumPhi[own[f]] += af;
-        sumPhi[nei[f]] += af;
-        net[own[f]] += phi_[f];
-        net[nei[f]] -= phi_[f];
-    }
-    for (const auto& b : geo_.activeBoundaryFaces()) {
-        sumPhi[own[b.face]] += std::abs(phi_[b.face]);
-        net[own[b.face]] += phi_[b.face];
-    }
+    const Eigen::VectorXd& sumPhi = sumAbsPhi_; // both from correct()
+    const Eigen::VectorXd& net = netPhi_;
     const double dt = settings_.deltaT;
     double coMax = 0.0, coSum = 0.0, contErr = 0.0;
     Label worst = 0;

@@ -122,9 +122,8 @@ private:
     CellGradients gradP_, gradU_, gradDp_;
     Eigen::MatrixXd rhsU_, Ustar_, UstarB_;
     Eigen::VectorXd phiStar_, divStar_, rhsP_;
-    Eigen::MatrixXd dpSol_;
     std::vector<Eigen::MatrixXd> groupRhs_, groupSolution_; // per velocity solver: its components' columns
-    Eigen::VectorXd sumAbsPhi_, netPhi_;                   // per cell: Σ|φ| and Σφ (checkDivergence)
+    Eigen::VectorXd sumAbsPhi_, netPhi_;                   // per cell: Σ|φ| and Σφ of the new fluxes (correct)
 
     // solvers: one per distinct velocity-component matrix, one for δp
     std::vector<int> components_;                      // solved components (2 in 2D)
