@@ -10,9 +10,10 @@ namespace dfdrl {
 double IncompressibleFlow::nonOrthFlux(Label f, const CellGradients& grad, int component) const {
     // k_f · (∇φ)_f with the face gradient interpolated linearly from the cells
     const Label P = mesh_.owner()[f], N = mesh_.neighbour()[f];
+    const double w = geo_.weights()[f];
     const Eigen::Map<const Vector> gP(grad.data() + P * grad.cols() + 3 * component);
     const Eigen::Map<const Vector> gN(grad.data() + N * grad.cols() + 3 * component);
-    return kOwner_[f].dot(gP) + kNeighbour_[f].dot(gN);
+    return geo_.nonOrthCorrection()[f].dot(w * gP + (1.0 - w) * gN);
 }
 
 IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolField p,
@@ -66,12 +67,6 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     rhsP_.setZero(n);
     gradDp_.setZero(n, 3);
 
-    kOwner_.resize(mesh.nInternalFaces());
-    kNeighbour_.resize(mesh.nInternalFaces());
-    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
-        kOwner_[f] = geo_.weights()[f] * geo_.nonOrthCorrection()[f];
-        kNeighbour_[f] = (1.0 - geo_.weights()[f]) * geo_.nonOrthCorrection()[f];
-    }
     buildMatrices();
     setTime(time_, timeIndex_);
 }
@@ -164,25 +159,34 @@ void IncompressibleFlow::explicitFaceTerms() {
     rhsU_.setZero();
     // One pass over the faces for both: the convective flux φ_f u_f and the diffusive flux
     // γc a_f (u_N − u_P) + γn k_f·(∇u)_f of each component.
+    const int nc = static_cast<int>(components_.size());
     for (Label f = 0; f < nI; ++f) {
         const Label P = own[f], N = nei[f];
-        const Label up = phi_[f] >= 0 ? P : N;
-        for (int c : components_) {
+        const double phiF = phi_[f], wF = w[f], aF = gammaCompact * a[f];
+        // All loads first, then the scatter: the stores cannot alias what is still to be read.
+        double conv[3], diff[3];
+        for (int i = 0; i < nc; ++i) {
+            const int c = components_[i];
+            const double uP = U(P, c), uN = U(N, c);
             double uf;
             if constexpr (upwind) { // upwind value extrapolated with the upwind cell's gradient
+                const Label up = phiF >= 0 ? P : N;
                 const Eigen::Map<const Vector> g(gradU_.data() + up * gradU_.cols() + 3 * c);
-                uf = U(up, c) + g.dot(Cf[f] - Cc[up]);
+                uf = (up == P ? uP : uN) + g.dot(Cf[f] - Cc[up]);
             } else {
-                uf = w[f] * U(P, c) + (1.0 - w[f]) * U(N, c);
+                uf = wF * uP + (1.0 - wF) * uN;
             }
-            const double conv = phi_[f] * uf;
-            conv_(P, c) += conv;
-            conv_(N, c) -= conv;
-            double diff = gammaCompact * a[f] * (U(N, c) - U(P, c));
+            conv[i] = phiF * uf;
+            diff[i] = aF * (uN - uP);
             if constexpr (nonOrth)
-                diff += gammaNonOrth * nonOrthFlux(f, gradU_, c);
-            rhsU_(P, c) += diff;
-            rhsU_(N, c) -= diff;
+                diff[i] += gammaNonOrth * nonOrthFlux(f, gradU_, c);
+        }
+        for (int i = 0; i < nc; ++i) {
+            const int c = components_[i];
+            conv_(P, c) += conv[i];
+            conv_(N, c) -= conv[i];
+            rhsU_(P, c) += diff[i];
+            rhsU_(N, c) -= diff[i];
         }
     }
     // Boundary faces: convection with the face value; only the prescribed part (w) carries a

@@ -132,7 +132,6 @@ private:
     std::unique_ptr<LinearSolver> pressureSolver_;
     bool pressureFixedSomewhere_ = false;
     std::vector<char> pressureFixedPatch_; // per patch: p prescribed (flux corrected there)
-    std::vector<Vector> kOwner_, kNeighbour_; // w k_f and (1 − w) k_f: the interpolation folded in
 
     StepReport report_;
     PhaseTimers timers_;
