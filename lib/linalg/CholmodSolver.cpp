@@ -1,5 +1,7 @@
 #include "linalg/CholmodSolver.hpp"
 
+#include <algorithm>
+
 #include <cholmod.h>
 
 #include "core/Error.hpp"
@@ -100,6 +102,13 @@ void CholmodSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref
     b.x = const_cast<double*>(B.data());
     b.xtype = CHOLMOD_REAL;
     b.dtype = CHOLMOD_DOUBLE;
+    // cholmod_solve2 reuses Y only if it is still nr × n with nr = max(4, #rhs), but leaves it
+    // shrunk to its last block of columns: restore the shape, or Y is reallocated on every call.
+    const size_t nr = std::max<size_t>(4, b.ncol);
+    if (m.y && m.y->nzmax >= nr * b.nrow) {
+        m.y->nrow = m.y->d = nr;
+        m.y->ncol = b.nrow;
+    }
     if (!cholmod_solve2(CHOLMOD_A, m.factor, &b, nullptr, &m.x, nullptr, &m.y, &m.e, &m.common))
         throw Error(fmt::format("cholmod: solve failed (status {})", m.common.status));
     const double* xs = static_cast<const double*>(m.x->x);
