@@ -1,5 +1,7 @@
 #include "finiteVolume/FvGeometry.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <cmath>
 
@@ -67,23 +69,30 @@ FvGeometry::FvGeometry(const PolyMesh& mesh) : mesh_(mesh) {
                 Minv[c](k, k) = 0.0; // no gradient in unresolved directions
     }
     const Label n = mesh.nCells();
-    lsStart_.assign(n + 1, 0);
+    std::vector<int> count(n, 0);
     for (Label f = 0; f < nI; ++f) {
-        ++lsStart_[own[f] + 1];
-        ++lsStart_[nei[f] + 1];
+        ++count[own[f]];
+        ++count[nei[f]];
     }
+    lsWidth_ = n > 0 ? *std::max_element(count.begin(), count.end()) : 0;
+    const Label W = lsWidth_;
+    lsNeighbours_.resize(W * n);
     for (Label c = 0; c < n; ++c)
-        lsStart_[c + 1] += lsStart_[c];
-    lsNeighbours_.resize(2 * nI);
-    lsCoefficients_.resize(2 * nI);
-    std::vector<Label> next(lsStart_.begin(), lsStart_.end() - 1);
+        std::fill_n(lsNeighbours_.begin() + W * c, W, c);
+    for (auto& coefficients : lsCoefficients_)
+        coefficients.assign(W * n, 0.0);
+    std::fill(count.begin(), count.end(), 0);
+    auto add = [&](Label cell, Label other, const Vector& c) {
+        const Label e = W * cell + count[cell]++;
+        lsNeighbours_[e] = other;
+        for (int d = 0; d < 3; ++d)
+            lsCoefficients_[d][e] = c[d];
+    };
     for (Label f = 0; f < nI; ++f) {
         const Label P = own[f], N = nei[f];
         const Vector d = C[N] - C[P];
-        lsNeighbours_[next[P]] = N;
-        lsCoefficients_[next[P]++] = Minv[P] * d / d.squaredNorm();
-        lsNeighbours_[next[N]] = P;
-        lsCoefficients_[next[N]++] = Minv[N] * (-d) / d.squaredNorm();
+        add(P, N, Minv[P] * d / d.squaredNorm());
+        add(N, P, Minv[N] * (-d) / d.squaredNorm());
     }
     lsBoundary_.resize(activeBoundary_.size());
     for (std::size_t i = 0; i < activeBoundary_.size(); ++i) {

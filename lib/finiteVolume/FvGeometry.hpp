@@ -38,13 +38,15 @@ public:
     };
     const std::vector<BoundaryFace>& activeBoundaryFaces() const { return activeBoundary_; }
 
-    /// Least-squares gradient stencils such that  grad_P = Σ c (φ_other − φ_P):  cell P's
-    /// neighbours are lsNeighbours()[lsStart()[P] .. lsStart()[P + 1]) with the vectors
-    /// lsCoefficients() at the same positions (cell by cell, so that a gradient is gathered and
-    /// written once per cell), then one vector per active boundary face in lsBoundary().
-    const std::vector<Label>& lsStart() const { return lsStart_; }
+    /// Least-squares gradient stencils such that  grad_P = Σ c (φ_other − φ_P),  stored cell by
+    /// cell with a fixed width W = lsWidth() (the most internal neighbours of any cell): cell P's
+    /// neighbours are lsNeighbours()[W P .. W P + W), padded with P itself, and component d of
+    /// their vectors c is at the same positions of lsCoefficients(d), padded with 0.  A gradient
+    /// is so gathered and written once per cell, in loops of the same length for every cell.
+    /// Then one vector per active boundary face in lsBoundary().
+    int lsWidth() const { return lsWidth_; }
     const std::vector<Label>& lsNeighbours() const { return lsNeighbours_; }
-    const std::vector<Vector>& lsCoefficients() const { return lsCoefficients_; }
+    const std::vector<double>& lsCoefficients(int direction) const { return lsCoefficients_[direction]; }
     const std::vector<Vector>& lsBoundary() const { return lsBoundary_; }
 
 private:
@@ -55,8 +57,10 @@ private:
     bool orthogonal_ = true;
     double maxNonOrthDeg_ = 0.0;
     std::vector<BoundaryFace> activeBoundary_;
-    std::vector<Label> lsStart_, lsNeighbours_;
-    std::vector<Vector> lsCoefficients_, lsBoundary_;
+    int lsWidth_ = 0;
+    std::vector<Label> lsNeighbours_;
+    std::vector<double> lsCoefficients_[3];
+    std::vector<Vector> lsBoundary_;
 };
 
 } // namespace dfdrl

@@ -1,5 +1,6 @@
 // Cell gradients (finiteVolume/Gradient.hpp): least squares is exact for a linear field on any
 // mesh, boundary cells included, and leaves the directions a 2D mesh does not resolve at zero.
+// The meshes cover the stencil widths 3 (triangles), 4 (quadrilaterals), 5 (prisms), 6 (hexahedra).
 #include <gtest/gtest.h>
 
 #include "finiteVolume/Gradient.hpp"
@@ -13,7 +14,7 @@ namespace {
 void expectExactOnLinearField(const BoxMeshSettings& s) {
     const PolyMesh mesh = buildBoxMesh(s);
     const FvGeometry geo(mesh);
-    const Eigen::Matrix3d G{{1.0, -2.0, 0.0}, {0.5, 3.0, 0.0}, {7.0, 7.0, 7.0}}; // row c: ∇ of component c
+    const Eigen::Matrix3d G{{1.0, -2.0, 0.3}, {0.5, 3.0, -1.0}, {7.0, 7.0, 7.0}}; // row c: ∇ of component c
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     for (Label c = 0; c < mesh.nCells(); ++c)
         U.cells().row(c) = (G * mesh.cellCentres()[c]).transpose();
@@ -32,7 +33,8 @@ void expectExactOnLinearField(const BoxMeshSettings& s) {
     for (Label c = 0; c < mesh.nCells(); ++c)
         for (int k = 0; k < 3; ++k)
             for (int d = 0; d < 3; ++d) {
-                const double expected = k < 2 && d < 2 ? G(k, d) : 0.0; // z is not resolved in 2D
+                const bool resolved = s.twoD ? k < 2 && d < 2 : true; // z is not resolved in 2D
+                const double expected = resolved ? G(k, d) : 0.0;
                 EXPECT_NEAR(grad(c, 3 * k + d), expected, 1e-9) << "cell " << c << " d" << k << "/dx" << d;
             }
 }
@@ -53,6 +55,28 @@ TEST(Gradient, LeastSquaresExactOnRandomPrisms) {
     s.ny = 6;
     s.randomDistortion = true;
     s.distortion = 0.1;
+    s.triangles = true;
+    expectExactOnLinearField(s);
+}
+
+TEST(Gradient, LeastSquaresExactOnDistorted3DHexes) {
+    BoxMeshSettings s;
+    s.nx = 5;
+    s.ny = 4;
+    s.nz = 3;
+    s.twoD = false;
+    s.max = Vector(1, 1, 1);
+    s.distortion = 0.05;
+    expectExactOnLinearField(s);
+}
+
+TEST(Gradient, LeastSquaresExactOn3DPrisms) {
+    BoxMeshSettings s;
+    s.nx = 4;
+    s.ny = 4;
+    s.nz = 3;
+    s.twoD = false;
+    s.max = Vector(1, 1, 1);
     s.triangles = true;
     expectExactOnLinearField(s);
 }
