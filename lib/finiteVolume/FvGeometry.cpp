@@ -1,5 +1,7 @@
 #include "finiteVolume/FvGeometry.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <cmath>
 
@@ -66,12 +68,31 @@ FvGeometry::FvGeometry(const PolyMesh& mesh) : mesh_(mesh) {
             if (!solD[k])
                 Minv[c](k, k) = 0.0; // no gradient in unresolved directions
     }
-    lsOwner_.resize(nI);
-    lsNeighbour_.resize(nI);
+    const Label n = mesh.nCells();
+    std::vector<int> count(n, 0);
     for (Label f = 0; f < nI; ++f) {
-        const Vector d = C[nei[f]] - C[own[f]];
-        lsOwner_[f] = Minv[own[f]] * d / d.squaredNorm();
-        lsNeighbour_[f] = Minv[nei[f]] * (-d) / d.squaredNorm();
+        ++count[own[f]];
+        ++count[nei[f]];
+    }
+    lsWidth_ = n > 0 ? *std::max_element(count.begin(), count.end()) : 0;
+    const Label W = lsWidth_;
+    lsNeighbours_.resize(W * n);
+    for (Label c = 0; c < n; ++c)
+        std::fill_n(lsNeighbours_.begin() + W * c, W, c);
+    for (auto& coefficients : lsCoefficients_)
+        coefficients.assign(W * n, 0.0);
+    std::fill(count.begin(), count.end(), 0);
+    auto add = [&](Label cell, Label other, const Vector& c) {
+        const Label e = W * cell + count[cell]++;
+        lsNeighbours_[e] = other;
+        for (int d = 0; d < 3; ++d)
+            lsCoefficients_[d][e] = c[d];
+    };
+    for (Label f = 0; f < nI; ++f) {
+        const Label P = own[f], N = nei[f];
+        const Vector d = C[N] - C[P];
+        add(P, N, Minv[P] * d / d.squaredNorm());
+        add(N, P, Minv[N] * (-d) / d.squaredNorm());
     }
     lsBoundary_.resize(activeBoundary_.size());
     for (std::size_t i = 0; i < activeBoundary_.size(); ++i) {

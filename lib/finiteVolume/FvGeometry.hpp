@@ -38,10 +38,15 @@ public:
     };
     const std::vector<BoundaryFace>& activeBoundaryFaces() const { return activeBoundary_; }
 
-    /// Least-squares gradient stencil vectors: owner and neighbour side of internal faces,
-    /// then one per active boundary face, such that  grad_P = Σ c (φ_other − φ_P).
-    const std::vector<Vector>& lsOwner() const { return lsOwner_; }
-    const std::vector<Vector>& lsNeighbour() const { return lsNeighbour_; }
+    /// Least-squares gradient stencils such that  grad_P = Σ c (φ_other − φ_P),  stored cell by
+    /// cell with a fixed width W = lsWidth() (the most internal neighbours of any cell): cell P's
+    /// neighbours are lsNeighbours()[W P .. W P + W), padded with P itself, and component d of
+    /// their vectors c is at the same positions of lsCoefficients(d), padded with 0.  A gradient
+    /// is so gathered and written once per cell, in loops of the same length for every cell.
+    /// Then one vector per active boundary face in lsBoundary().
+    int lsWidth() const { return lsWidth_; }
+    const std::vector<Label>& lsNeighbours() const { return lsNeighbours_; }
+    const std::vector<double>& lsCoefficients(int direction) const { return lsCoefficients_[direction]; }
     const std::vector<Vector>& lsBoundary() const { return lsBoundary_; }
 
 private:
@@ -52,7 +57,10 @@ private:
     bool orthogonal_ = true;
     double maxNonOrthDeg_ = 0.0;
     std::vector<BoundaryFace> activeBoundary_;
-    std::vector<Vector> lsOwner_, lsNeighbour_, lsBoundary_;
+    int lsWidth_ = 0;
+    std::vector<Label> lsNeighbours_;
+    std::vector<double> lsCoefficients_[3];
+    std::vector<Vector> lsBoundary_;
 };
 
 } // namespace dfdrl
