@@ -7,7 +7,8 @@
 #
 #   -g  mesh preset (default gridII, the paper's training grid)
 #   -e  numbers of environments side by side to measure (default "1 2")
-#   -n  episodes per measurement (default 4; 20 actions each, learning from the 41st action on)
+#   -n  episodes per measurement (default 8 of 100 actions; the agent learns once its buffer
+#       holds a batch of 512, i.e. from the 513th action on)
 #
 # The flow is developed uncontrolled to t = 4 once; each measurement then trains the paper's
 # agent (512 x 512 networks, batch 512) from scratch. Prints one table row per measurement.
@@ -15,7 +16,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 preset=gridII
 envs="1 2"
-episodes=4
+episodes=8
 bin=$here/build/bin
 while getopts "g:e:n:b:" opt; do
   case $opt in
@@ -34,7 +35,6 @@ cp -r "$here/tutorials/cylinder2D/Re100" "$base"
 "$base/Allclean" > /dev/null
 sed -i "s/^preset: .*/preset: $preset/" "$base/system/cylinderMeshDict"
 sed -i "s/^endTime: .*/endTime: 4/; s/^writeInterval: .*/writeInterval: 4/" "$base/system/controlDict"
-sed -i "s/actionsPerEpisode: 100/actionsPerEpisode: 20/" "$base/constant/controlProperties"
 "$bin/cylinderMesh" -case "$base" > "$work/log.mesh"
 "$bin/cylinderFoamDRL" -case "$base" > "$work/log.developed"
 
@@ -45,7 +45,7 @@ for n in $envs; do
   cp -r "$base" "$dir"
   cat > "$dir/constant/agentProperties" <<AGENT
 sac:
-  warmupSteps: 40
+  warmupSteps: 0
 training:
   episodes: $episodes
   environments: $n
