@@ -8,9 +8,7 @@ EnvironmentSettings EnvironmentSettings::read(const Dictionary& d) {
     EnvironmentSettings s;
     if (d.has("initialTime"))
         s.initialTime = d.getInRange("initialTime", 0.0, 1e300);
-    s.actionsPerEpisode = d.getOr<int>("actionsPerEpisode", s.actionsPerEpisode);
-    if (s.actionsPerEpisode < 1)
-        throw d.error("actionsPerEpisode", "must be at least 1");
+    s.actionsPerEpisode = d.getAtLeastOr<int>("actionsPerEpisode", s.actionsPerEpisode, 1);
     s.liftWeight = d.getInRangeOr("liftWeight", s.liftWeight, 0.0, 1e300);
     s.baselineWindow = d.getInRangeOr("baselineWindow", s.baselineWindow, 1e-300, 1e300);
     return s;

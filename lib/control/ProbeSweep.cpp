@@ -149,17 +149,11 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
         agent.ignore(key);
 
     SweepPlan plan;
-    plan.parallel = d.getOr<int>("parallel", plan.parallel);
-    if (plan.parallel < 1)
-        throw d.error("parallel", "must be at least 1");
-    plan.environments = d.getOr<int>("environments", plan.environments);
-    if (plan.environments < 1)
-        throw d.error("environments", "must be at least 1");
+    plan.parallel = d.getAtLeastOr<int>("parallel", plan.parallel, 1);
+    plan.environments = d.getAtLeastOr<int>("environments", plan.environments, 1);
     plan.episodes = d.getOr<long>("episodes", 0);
     plan.evaluationActions = d.getOr<long>("evaluationActions", 0);
-    const int repeats = d.getOr<int>("repeats", 1);
-    if (repeats < 1)
-        throw d.error("repeats", "must be at least 1");
+    const int repeats = d.getAtLeastOr<int>("repeats", 1, 1);
     std::vector<std::string> states = d.getOr<std::vector<std::string>>("states", {"dynamicFeature"});
     for (const std::string& s : states)
         if (s != "dynamicFeature" && s != "vanilla")

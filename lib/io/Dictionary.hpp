@@ -48,6 +48,14 @@ public:
     double getInRange(const std::string& key, double lo, double hi) const;
     double getInRangeOr(const std::string& key, double fallback, double lo, double hi) const;
 
+    /// Optional whole number (int or long) of at least `minimum`; a smaller one is an InputError.
+    template <class T>
+    T getAtLeastOr(const std::string& key, T fallback, T minimum) const {
+        const T value = getOr<T>(key, fallback);
+        if (value < minimum)
+            throw error(key, fmt::format("must be at least {}, not {}", minimum, value));
+        return value;
+    }
     /// Required word that must be one of `choices` (error lists them).
     std::string getChoice(const std::string& key, const std::vector<std::string>& choices) const;
     std::string getChoiceOr(const std::string& key, const std::string& fallback,

@@ -8,9 +8,7 @@ StateLifterSettings readLifter(const Dictionary& d, std::string& type) {
     type = d.getChoiceOr("type", "dynamicFeature", {"dynamicFeature", "vanilla"});
     StateLifterSettings s = type == "vanilla" ? StateLifterSettings::vanilla() : StateLifterSettings{};
     if (type == "dynamicFeature") {
-        s.history = d.getOr<int>("history", s.history);
-        if (s.history < 1)
-            throw d.error("history", "must be at least 1");
+        s.history = d.getAtLeastOr<int>("history", s.history, 1);
         s.actionScale = d.getOr<double>("actionScale", s.actionScale);
     }
     s.sensorScale = d.getOr<double>("sensorScale", s.sensorScale);
@@ -46,16 +44,10 @@ SacSettings readSac(const Dictionary& d) {
 
 TrainingPlan readTraining(const Dictionary& d) {
     TrainingPlan t;
-    t.episodes = d.getOr<long>("episodes", t.episodes);
-    if (t.episodes < 1)
-        throw d.error("episodes", "must be at least 1");
-    t.environments = d.getOr<int>("environments", t.environments);
-    if (t.environments < 1)
-        throw d.error("environments", "must be at least 1");
+    t.episodes = d.getAtLeastOr<long>("episodes", t.episodes, 1);
+    t.environments = d.getAtLeastOr<int>("environments", t.environments, 1);
     t.seed = static_cast<std::uint64_t>(d.getOr<long>("seed", 0));
-    t.checkpointInterval = d.getOr<long>("checkpointInterval", t.checkpointInterval);
-    if (t.checkpointInterval < 1)
-        throw d.error("checkpointInterval", "must be at least 1");
+    t.checkpointInterval = d.getAtLeastOr<long>("checkpointInterval", t.checkpointInterval, 1);
     return t;
 }
 

@@ -82,3 +82,12 @@ TEST(Dictionary, DictListEntriesHaveIndexedPaths) {
     const std::string m = messageOf([&] { jets[1].get<double>("theta"); });
     EXPECT_NE(m.find("jets[1].theta"), std::string::npos) << m;
 }
+
+TEST(Dictionary, WholeNumberWithALowerBound) {
+    const Dictionary d = Dictionary::fromString("episodes: 0\nenvironments: 3\n", "agentProperties");
+    EXPECT_EQ(d.getAtLeastOr<int>("environments", 1, 1), 3);
+    EXPECT_EQ(d.getAtLeastOr<long>("missing", 7L, 1L), 7L);
+    const std::string m = messageOf([&] { d.getAtLeastOr<long>("episodes", 200L, 1L); });
+    EXPECT_NE(m.find("agentProperties:1"), std::string::npos) << m;
+    EXPECT_NE(m.find("at least 1, not 0"), std::string::npos) << m;
+}
