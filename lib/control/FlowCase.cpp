@@ -119,14 +119,18 @@ long FlowCase::stepsToRun() const {
 }
 
 void FlowCase::executeFunctionObjects() {
-    const FlowView view{*mesh_, flow_->U(), flow_->p(), flow_->time(), flow_->settings().nu};
+    const FlowView now = view();
     for (auto& f : functions_)
-        f->execute(view);
+        f->execute(now);
     if (forces_) {
         tHist_.push_back(flow_->time());
         cdHist_.push_back(forces_->latest().Cd);
         clHist_.push_back(forces_->latest().Cl);
     }
+}
+
+FlowView FlowCase::view(double time) const {
+    return FlowView{*mesh_, flow_->U(), flow_->p(), time, flow_->settings().nu};
 }
 
 void FlowCase::advance() {

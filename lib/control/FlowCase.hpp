@@ -58,6 +58,9 @@ public:
     const ForceCoeffs* forceCoeffs() const { return forces_; }
     /// The first forceCoeffs function of controlDict: its name and settings (nullopt if none).
     const std::optional<std::pair<std::string, ForceCoeffsSettings>>& forceSettings() const { return forceSettings_; }
+    /// The current flow as function objects and controllers see it (at `time`, default now).
+    FlowView view() const { return view(flow_->time()); }
+    FlowView view(double time) const;
     /// The settings as resolved, for the banner.
     std::vector<std::string> describe() const;
 

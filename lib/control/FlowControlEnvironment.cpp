@@ -52,12 +52,7 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
                                      case_.caseDir().system("controlDict").string()));
     const auto& [forceName, forceSettings] = *case_.forceSettings();
     forceSettings_ = forceSettings;
-    for (const std::string& name : forceSettings_.patches) {
-        const Label id = case_.mesh().findPatch(name);
-        if (id < 0)
-            throw InputError(fmt::format("function '{}': the mesh has no patch '{}'", forceName, name));
-        forcePatches_.push_back(id);
-    }
+    forcePatches_ = forcePatchIds(case_.mesh(), forceSettings_.patches, forceName);
     initial_ = case_.flow().saveState();
     initialAmplitude_ = actuator_.amplitude();
     reward_.liftWeight = settings_.liftWeight;
@@ -70,9 +65,7 @@ Eigen::VectorXd FlowControlEnvironment::actionScale() const {
 }
 
 ForceCoefficients FlowControlEnvironment::forces() const {
-    const IncompressibleFlow& flow = case_.flow();
-    const FlowView view{case_.mesh(), flow.U(), flow.p(), flow.time(), flow.settings().nu};
-    return computeForceCoefficients(view, forcePatches_, forceSettings_);
+    return computeForceCoefficients(case_.view(), forcePatches_, forceSettings_);
 }
 
 Eigen::VectorXd FlowControlEnvironment::observe() const {

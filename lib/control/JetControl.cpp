@@ -41,19 +41,14 @@ JetControl::JetControl(FlowCase& flowCase, const ActuationSettings& actuation, s
     const IncompressibleFlow& flow = flowCase.flow();
     if (flow.timeIndex() % stepsPerAction_ != 0) {
         const long start = flow.timeIndex() - flow.timeIndex() % stepsPerAction_;
-        actuator_.setAction(law_->action(view(static_cast<double>(start) * flow.deltaT())));
+        actuator_.setAction(law_->action(flowCase.view(static_cast<double>(start) * flow.deltaT())));
     }
-}
-
-FlowView JetControl::view(double time) const {
-    const IncompressibleFlow& flow = case_.flow();
-    return FlowView{case_.mesh(), flow.U(), flow.p(), time, flow.settings().nu};
 }
 
 void JetControl::beforeStep() {
     const IncompressibleFlow& flow = case_.flow();
     if (flow.timeIndex() % stepsPerAction_ == 0)
-        actuator_.setAction(law_->action(view(flow.time())));
+        actuator_.setAction(law_->action(case_.view()));
     actuator_.advance();
 }
 

@@ -35,8 +35,6 @@ public:
     std::vector<std::string> describe() const;
 
 private:
-    FlowView view(double time) const;
-
     FlowCase& case_;
     JetActuator actuator_;
     int stepsPerAction_;

@@ -14,6 +14,18 @@ ForceCoeffsSettings ForceCoeffsSettings::read(const Dictionary& d) {
     return s;
 }
 
+std::vector<Label> forcePatchIds(const PolyMesh& mesh, const std::vector<std::string>& names,
+                                 const std::string& fn) {
+    std::vector<Label> ids;
+    for (const std::string& n : names) {
+        const Label id = mesh.findPatch(n);
+        if (id < 0)
+            throw InputError(fmt::format("function '{}': the mesh has no patch '{}'", fn, n));
+        ids.push_back(id);
+    }
+    return ids;
+}
+
 ForceCoefficients computeForceCoefficients(const FlowView& flow, const std::vector<Label>& patches,
                                            const ForceCoeffsSettings& s) {
     const PolyMesh& mesh = flow.mesh;
@@ -47,16 +59,6 @@ ForceCoefficients computeForceCoefficients(const FlowView& flow, const std::vect
 }
 
 namespace {
-std::vector<Label> patchIds(const PolyMesh& mesh, const std::vector<std::string>& names, const std::string& fn) {
-    std::vector<Label> ids;
-    for (const std::string& n : names) {
-        const Label id = mesh.findPatch(n);
-        if (id < 0)
-            throw InputError(fmt::format("function '{}': the mesh has no patch '{}'", fn, n));
-        ids.push_back(id);
-    }
-    return ids;
-}
 std::vector<const JetCondition*> jetConditions(const VolField* U) {
     std::vector<const JetCondition*> jets;
     if (U)
@@ -77,7 +79,7 @@ std::vector<std::string> columnNames(const std::vector<const JetCondition*>& jet
 
 ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& settings,
                          const FunctionObjectContext& ctx)
-    : FunctionObject(name), settings_(settings), patchIds_(patchIds(ctx.mesh, settings.patches, name)),
+    : FunctionObject(name), settings_(settings), patchIds_(forcePatchIds(ctx.mesh, settings.patches, name)),
       jets_(jetConditions(ctx.U)),
       file_(ctx.outputDir / "coefficient.dat",
             {"Force coefficients",

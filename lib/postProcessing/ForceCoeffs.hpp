@@ -36,6 +36,10 @@ struct ForceCoeffsSettings {
     static ForceCoeffsSettings read(const Dictionary& d);
 };
 
+/// The indices of the patches `names`; an InputError naming function `function` for a patch the mesh lacks.
+std::vector<Label> forcePatchIds(const PolyMesh& mesh, const std::vector<std::string>& names,
+                                 const std::string& function);
+
 /// The coefficients of the current flow (no output); used by the function object and the RL plant.
 ForceCoefficients computeForceCoefficients(const FlowView& flow, const std::vector<Label>& patches,
                                            const ForceCoeffsSettings& settings);
