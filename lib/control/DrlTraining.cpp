@@ -20,6 +20,24 @@ const char* curveHeader =
 
 } // namespace
 
+LearningCurve readLearningCurve(const std::filesystem::path& file) {
+    LearningCurve curve;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        std::istringstream row(line);
+        std::vector<double> values;
+        for (double v; row >> v;)
+            values.push_back(v);
+        if (values.size() < 10) // the last row of a training killed while writing it
+            continue;
+        curve.lines.push_back(line);
+        curve.rows.push_back(std::move(values));
+    }
+    return curve;
+}
+
 DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
     : case_(caseDir), output_(caseDir / "training"),
       properties_(rl::AgentProperties::readFile(CaseDirectory(caseDir).constant("agentProperties"))) {
@@ -43,24 +61,13 @@ DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
 void DrlTraining::startLearningCurve(bool resume) {
     const std::filesystem::path file = output_ / "learningCurve.dat";
     std::string kept = curveHeader;
-    if (resume && std::filesystem::exists(file)) {
-        // Rows after the checkpoint are run again; keep the others.
-        std::ifstream in(file);
-        std::string line;
-        while (std::getline(in, line)) {
-            if (line.empty() || line[0] == '#')
-                continue;
-            std::istringstream row(line);
-            long episode = 0;
-            std::vector<double> values;
-            row >> episode;
-            for (double v; row >> v;)
-                values.push_back(v);
-            if (episode < agent_->counters().episodes && !values.empty()) {
-                kept += line + "\n";
-                wallOffset_ = values.back();
+    if (resume) { // rows after the checkpoint are run again; keep the others
+        const LearningCurve curve = readLearningCurve(file);
+        for (std::size_t i = 0; i < curve.rows.size(); ++i)
+            if (static_cast<long>(curve.rows[i][0]) < agent_->counters().episodes) {
+                kept += curve.lines[i] + "\n";
+                wallOffset_ = curve.rows[i].back();
             }
-        }
     }
     writeFileAtomically(file, kept);
     curve_.open(file, std::ios::app);

@@ -27,6 +27,14 @@
 
 namespace dfdrl {
 
+/// The rows of a learningCurve.dat: each data line as written and its numbers (columns as above).
+struct LearningCurve {
+    std::vector<std::string> lines;
+    std::vector<std::vector<double>> rows;
+};
+/// Reads `file` (an empty curve if it does not exist); a row cut short (a killed run) is left out.
+LearningCurve readLearningCurve(const std::filesystem::path& file);
+
 /// Where a training's wall time went (this run, not before a resume).
 struct TrainingThroughput {
     long envSteps = 0;            // actions, over all environments

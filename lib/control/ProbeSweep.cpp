@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "control/DrlTraining.hpp"
 #include "control/FlowControlEnvironment.hpp"
 #include "core/Log.hpp"
 #include "core/Timer.hpp"
@@ -62,18 +63,7 @@ std::string entryName(const std::string& layout, const std::string& parameter, c
 
 /// Means over the last `n` rows of columns of training/learningCurve.dat.
 SweepResult readResult(const fs::path& sub) {
-    std::ifstream in(sub / "training/learningCurve.dat");
-    std::vector<std::vector<double>> rows;
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#')
-            continue;
-        std::istringstream s(line);
-        std::vector<double> v;
-        for (double x; s >> x;)
-            v.push_back(x);
-        if (v.size() >= 7)
-            rows.push_back(v);
-    }
+    const std::vector<std::vector<double>> rows = readLearningCurve(sub / "training/learningCurve.dat").rows;
     if (rows.empty())
         throw IOError(fmt::format("{}: no episodes in the learning curve", (sub / "training/learningCurve.dat").string()));
     const std::size_t n = std::min<std::size_t>(10, rows.size());
