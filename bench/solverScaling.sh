@@ -17,18 +17,14 @@ while getopts "n:b:" opt; do
     *) sed -n '2,9p' "$0"; exit 2 ;;
   esac
 done
+source "$here/bench/tutorialCase.sh"
 work=$(mktemp -d /tmp/dfdrl-scaling.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 endTime=$(awk -v n="$steps" 'BEGIN {printf "%.6g", n * 5e-4}')
 printf '%-8s %8s %12s %16s %12s %12s\n' preset cells "ms/step" "us/cell-step" "nnz(L) p" "max RSS MB"
 for preset in coarse gridI gridII gridIII fine; do
   c=$work/$preset
-  cp -r "$here/tutorials/cylinder2D/Re100" "$c"
-  "$c/Allclean" > /dev/null
-  sed -i "s/^preset: .*/preset: $preset/" "$c/system/cylinderMeshDict"
-  sed -i "s/^endTime: .*/endTime: $endTime/; s/^writeInterval: .*/writeInterval: 1000/; s/^reportInterval: .*/reportInterval: 1000000/" \
-    "$c/system/controlDict"
-  "$bin/cylinderMesh" -case "$c" > "$c/log.mesh"
+  tutorialCase "$c" "$preset" "$endTime" 1000
   /usr/bin/time -f "%M" -o "$c/rss" "$bin/cylinderFoamDRL" -case "$c" > "$c/log.run"
   cells=$(grep -oP 'Built \K[0-9]+' "$c/log.mesh")
   ms=$(grep -oP 'steps in [0-9.]+ s: \K[0-9.]+(?= ms per step)' "$c/log.run")

@@ -32,13 +32,9 @@ work=$(mktemp -d /tmp/dfdrl-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 ours=$work/dfdrl
 of=$work/openfoam
-cp -r "$here/tutorials/cylinder2D/Re100" "$ours"
-"$ours/Allclean" > /dev/null
-sed -i "s/^preset: .*/preset: $preset/" "$ours/system/cylinderMeshDict"
-sed -i "s/^endTime: .*/endTime: $endTime/; s/^writeInterval: .*/writeInterval: 1000/; s/^reportInterval: .*/reportInterval: 1000000/" \
-  "$ours/system/controlDict"
-"$bin/cylinderMesh" -case "$ours" > "$work/log.mesh"
-cells=$(grep -oP 'Built \K[0-9]+' "$work/log.mesh")
+source "$here/bench/tutorialCase.sh"
+tutorialCase "$ours" "$preset" "$endTime" 1000
+cells=$(grep -oP 'Built \K[0-9]+' "$ours/log.mesh")
 
 # --- dfdrl
 /usr/bin/time -f "%M" -o "$work/rss.ours" "$bin/cylinderFoamDRL" -case "$ours" > "$work/log.ours"

@@ -31,11 +31,8 @@ done
 work=$(mktemp -d /tmp/dfdrl-throughput.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 base=$work/developed
-cp -r "$here/tutorials/cylinder2D/Re100" "$base"
-"$base/Allclean" > /dev/null
-sed -i "s/^preset: .*/preset: $preset/" "$base/system/cylinderMeshDict"
-sed -i "s/^endTime: .*/endTime: 4/; s/^writeInterval: .*/writeInterval: 4/" "$base/system/controlDict"
-"$bin/cylinderMesh" -case "$base" > "$work/log.mesh"
+source "$here/bench/tutorialCase.sh"
+tutorialCase "$base" "$preset" 4 4
 "$bin/cylinderFoamDRL" -case "$base" > "$work/log.developed"
 
 printf "%-8s %-12s %-12s %-14s %-12s %-10s %-10s\n" cells environments actions/s "flow steps/s" updates/s "flow %" "agent %"
