@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Shared first half of the reference cases' Allrun: makes CASE/run/ from the tutorial
+# tutorials/cylinder2D/Re100 with CASE/overrides/ on top, meshes it and runs the uncontrolled
+# flow to t = 10, the developed state that training episodes start from. Finished steps are skipped.
+#
+#   cases/prepareRun.sh CASE      # binaries from $DFDRL_BIN (default: build/bin)
+set -euo pipefail
+caseDir=$(cd "$1" && pwd)
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=${DFDRL_BIN:-$root/build/bin}
+cd "$caseDir"
+if [[ ! -d run ]]; then
+  cp -r "$root/tutorials/cylinder2D/Re100" run
+  run/Allclean > /dev/null
+  cp -r overrides/. run/
+  sed -i 's/^endTime: .*/endTime: 10          # the stored developed state episodes start from/' run/system/controlDict
+fi
+cd run
+[[ -f constant/polyMesh/owner ]] || "$bin/cylinderMesh" -case . > log.cylinderMesh
+[[ -d 10 ]] || "$bin/cylinderFoamDRL" -case . > log.cylinderFoamDRL
