@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
         log::info("{:<14} {:>14} {:>14}", "window", fmt::format("[{:g}, {:g}]", uncontrolled.from, uncontrolled.to),
                   fmt::format("[{:g}, {:g}]", s.from, s.to));
         log::info("{:<14} {:>14.4f} {:>14.4f}", "mean Cd", uncontrolled.meanCd, s.meanCd);
-        log::info("{:<14} {:>14.4f} {:>13.2f}%", "drag reduction", baseline, *s.dragReduction);
+        log::info("{:<14} {:>14.4f} {:>14}", "Cd baseline", baseline, "");
+        log::info("{:<14} {:>14} {:>13.2f}%", "drag reduction", "", *s.dragReduction);
         log::info("{:<14} {:>14.4f} {:>14.4f}", "std Cd", uncontrolled.stdCd, s.stdCd);
         log::info("{:<14} {:>14.4f} {:>14.4f}", "mean Cl", uncontrolled.meanCl, s.meanCl);
         log::info("{:<14} {:>14.4f} {:>14.4f}", "std Cl", uncontrolled.stdCl, s.stdCl);
