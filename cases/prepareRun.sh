@@ -12,7 +12,7 @@ cd "$caseDir"
 if [[ ! -d run ]]; then
   cp -r "$root/tutorials/cylinder2D/Re100" run
   run/Allclean > /dev/null
-  cp -r overrides/. run/
+  [[ -d overrides ]] && cp -r overrides/. run/
   sed -i 's/^endTime: .*/endTime: 10          # the stored developed state episodes start from/' run/system/controlDict
 fi
 cd run
