@@ -9,5 +9,11 @@ foreach(d ${app_dirs})
   get_filename_component(app ${d} NAME)
   if(EXISTS ${d}/${app}.cpp)
     dfdrl_application(${app} ${d})
+  elseif(EXISTS ${d}/${app}.py)
+    # A Python utility (dfPlot) goes into bin/ without its suffix and executable, so that it runs like
+    # the C++ applications; configure_file copies it again whenever it changes.
+    configure_file(${d}/${app}.py ${CMAKE_BINARY_DIR}/bin/${app} COPYONLY
+                   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                    WORLD_READ WORLD_EXECUTE)
   endif()
 endforeach()

@@ -7,8 +7,9 @@
 #   etc/install-dependencies.sh --torch    also PyTorch (the SAC benchmark's peer)
 set -euo pipefail
 
+# python3-matplotlib (with python3-numpy) is for dfPlot, the figures; it runs with /usr/bin/python3.
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev
-          libyaml-cpp-dev libfmt-dev libgtest-dev googletest)
+          libyaml-cpp-dev libfmt-dev libgtest-dev googletest python3-matplotlib)
 for arg in "$@"; do
   case "$arg" in
     --openfoam) packages+=(openfoam python3-vtk9) ;;
