@@ -1,0 +1,211 @@
+"""Tests of dfPlot (applications/utilities/dfPlot): every plot on small files written here, each PNG
+checked (signature, size, not blank); bad input gives exit status 1 and one line naming the file; the
+vorticity of a rigid rotation on a stretched mesh is exactly 2Ω.
+
+ctest runs one method per test (tests/CMakeLists.txt):  /usr/bin/python3 dfPlotTest.py DfPlotTest.test_…
+with DFPLOT=build/bin/dfPlot. Without matplotlib the file exits with 77, which ctest counts as skipped.
+The fixtures (fixtures.py) also make a demonstration case:  /usr/bin/python3 fixtures.py DIR
+"""
+import importlib.machinery
+import importlib.util
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+if importlib.util.find_spec("matplotlib") is None or importlib.util.find_spec("numpy") is None:
+    print(f"skipped: no matplotlib or numpy for {sys.executable} (etc/install-dependencies.sh)")
+    sys.exit(77)
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fixtures  # noqa: E402
+
+DFPLOT = os.environ.get("DFPLOT", os.path.join(os.path.dirname(__file__), "../../build/bin/dfPlot"))
+
+
+def loadDfPlot():
+    """dfPlot as a module, for its numerics (it has no .py suffix in build/bin)."""
+    loader = importlib.machinery.SourceFileLoader("dfPlot", DFPLOT)
+    spec = importlib.util.spec_from_loader("dfPlot", loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    assert module.loadLibraries() is None
+    return module
+
+
+def pngSize(path):
+    """(width, height) from the IHDR chunk; fails unless the file starts like a PNG."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
+    assert head[12:16] == b"IHDR", f"{path} has no IHDR chunk first"
+    return struct.unpack(">II", head[16:24])
+
+
+class DfPlotTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="dfdrl_dfPlot_")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def run_dfPlot(self, *args):
+        return subprocess.run([DFPLOT, *args], capture_output=True, text=True, timeout=120)
+
+    def assertPlots(self, result, png, size=None):
+        """dfPlot succeeded and wrote a PNG of `size` (or at least 600 × 300) that is not blank."""
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertTrue(os.path.isfile(png), f"no {png}\n{result.stdout}{result.stderr}")
+        width, height = pngSize(png)
+        if size:
+            self.assertEqual((width, height), size)
+        else:
+            self.assertGreaterEqual(width, 600)
+            self.assertGreaterEqual(height, 300)
+        import matplotlib.image  # here: the tests of bad input do without its import time
+
+        pixels = (matplotlib.image.imread(png)[::2, ::2, :3] * 255).astype(np.uint32)
+        self.assertGreater(pixels.std(), 10, f"{png} looks blank")
+        colours = np.unique(pixels[..., 0] << 16 | pixels[..., 1] << 8 | pixels[..., 2])
+        self.assertGreater(colours.size, 50, f"{png} has hardly any colours")
+
+    def assertFails(self, result, *fragments):
+        """dfPlot failed with status 1 and a one-line message holding every fragment, no traceback."""
+        self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+        self.assertNotIn("Traceback", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        for f in fragments:
+            self.assertIn(f, result.stderr)
+
+    def plots(self, plot, case, *options, size=None):
+        """dfPlot PLOT -case CASE OPTIONS… writes a good PNG."""
+        png = os.path.join(self.dir, f"{plot}.png")
+        if os.path.exists(png):
+            os.remove(png)
+        self.assertPlots(self.run_dfPlot(plot, "-case", case, *options, "-output", png), png, size)
+
+    # ---- each plot on its own files ----------------------------------------------------------------
+
+    def test_learningCurvesOfOneTraining(self):
+        self.plots("learning", fixtures.trainingCase(self.dir), size=(1200, 1350))
+
+    def test_learningCurvesOfSweepGroupsWithBands(self):
+        self.plots("learning", fixtures.sweepCase(self.dir), "-band", "std", "-average", "5", size=(1200, 1350))
+
+    def test_learningCurvesWithLabels(self):
+        case = fixtures.sweepCase(self.dir)
+        df = [os.path.join(case, "sweep", e) for e in sorted(os.listdir(os.path.join(case, "sweep"))) if "-DF-" in e]
+        self.plots("learning", case, *sum((["-curve", f"DF-SAC={e}"] for e in df), []),
+                   "-curve", os.path.join(df[0], "training", "learningCurve.dat"), size=(1200, 1350))
+
+    def test_forcesWithAndWithoutControl(self):
+        self.plots("forces", fixtures.trainingCase(self.dir), size=(1500, 1275))
+
+    def test_forcesOfExplicitFilesAndWindow(self):
+        case = fixtures.trainingCase(self.dir)
+        self.plots("forces", case, "-from", "2.1", "-to", "2.4",
+                   "-controlled", os.path.join(case, "evaluation/postProcessing/forceCoeffs/2/coefficient.dat"),
+                   "-uncontrolled", os.path.join(case, "postProcessing/forceCoeffs/0/coefficient.dat"),
+                   size=(1500, 1275))
+
+    def test_psdFromTheFilesAndEstimatedHere(self):
+        case = fixtures.trainingCase(self.dir)
+        self.plots("psd", case, size=(1650, 690))
+        self.plots("psd", case, "-segment", "0.25", size=(1650, 690))
+
+    def test_sweepAgainstThetaAndN(self):
+        self.plots("sweep", fixtures.sweepCase(self.dir), size=(1650, 1950))
+
+    def test_vorticityOnAMeshWithAnObstacle(self):
+        case = fixtures.boxCase(self.dir)
+        self.plots("vorticity", case, "-range", "30")
+        self.plots("vorticity", case, "-window", "0.2,0.8", "-time", "1")
+
+    def test_allPlotsOfATrainedCase(self):
+        case = fixtures.trainingCase(self.dir)
+        fixtures.boxMesh(case)
+        r = self.run_dfPlot("all", "-case", case)
+        for name in ("learning", "forces", "psd", "vorticity"):
+            self.assertPlots(r, os.path.join(case, "plots", name + ".png"))
+        self.assertIn("sweep: skipped", r.stdout)
+
+    # ---- the numerics ------------------------------------------------------------------------------
+
+    def test_vorticityOfARigidRotationIsTwiceItsRate(self):
+        """Green–Gauss with linear face interpolation is exact for a linear velocity on a stretched
+        Cartesian mesh, boundaries included when the patches carry their values."""
+        dfPlot = loadDfPlot()
+        case = fixtures.boxCase(self.dir, omega=1.7)
+        mesh = dfPlot.Mesh2D(case)
+        U, boundary = dfPlot.readVelocity(os.path.join(case, "1", "U"), mesh)
+        w = dfPlot.vorticity(mesh, U, boundary)
+        self.assertEqual(w.size, mesh.nCells)
+        np.testing.assert_allclose(w, 2 * 1.7, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(mesh.V.sum(), fixtures.boxVolume(), rtol=1e-12)
+
+    def test_welchMatchesTheProjectsScaling(self):
+        """A sine of amplitude A: the density integrates to A²/2 (Parseval), peaking at its frequency."""
+        dfPlot = loadDfPlot()
+        dt, A, f0 = 1e-3, 0.7, 5.0
+        t = np.arange(4000) * dt
+        f, P = dfPlot.welch(A * np.sin(2 * np.pi * f0 * t), dt, 1000, 0.5)
+        self.assertAlmostEqual(np.sum(P) * (f[1] - f[0]), A * A / 2, delta=1e-3)
+        self.assertAlmostEqual(dfPlot.peakSt(f, P), f0, delta=0.02)
+
+    # ---- bad input ---------------------------------------------------------------------------------
+
+    def test_malformedRowNamesFileAndLine(self):
+        case = fixtures.trainingCase(self.dir)
+        curve = os.path.join(case, "training", "learningCurve.dat")
+        fixtures.replaceLine(curve, 6, "3\t1\t400\t-14.1\tnan?\t0.0\t1.4\t1.1\t-1.0\t79.5")
+        self.assertFails(self.run_dfPlot("learning", "-case", case), f"{curve}:6:", "'nan?'", "Cd")
+
+    def test_shortRowNamesFileAndLine(self):
+        case = fixtures.sweepCase(self.dir)
+        summary = os.path.join(case, "sweep", "summary.dat")
+        fixtures.replaceLine(summary, 4, "L_III-theta0-DF-seed0\tL_III\ttheta 0\tdynamicFeature\t0\t3.0")
+        self.assertFails(self.run_dfPlot("sweep", "-case", case), f"{summary}:4:", "6 values")
+
+    def test_missingColumnNamesFileAndHeaderLine(self):
+        case = fixtures.trainingCase(self.dir)
+        history = os.path.join(case, "postProcessing", "forceCoeffs", "0", "coefficient.dat")
+        fixtures.replaceLine(history, 10, "# Time\tCd\tLift\tCd_p\tCd_v\tCl_p\tCl_v\tQstar_jet1\tQstar_jet2")
+        self.assertFails(self.run_dfPlot("forces", "-case", case), f"{history}:10:", "no column 'Cl'")
+
+    def test_missingFileIsNamed(self):
+        missing = os.path.join(self.dir, "nowhere", "psd.dat")
+        self.assertFails(self.run_dfPlot("psd", "-case", self.dir, "-controlled", missing), missing)
+        self.assertFails(self.run_dfPlot("sweep", "-case", self.dir), os.path.join(self.dir, "sweep", "summary.dat"))
+        self.assertFails(self.run_dfPlot("learning", "-case", self.dir), "learningCurve.dat")
+
+    def test_brokenMeshIsNamed(self):
+        case = fixtures.boxCase(self.dir)
+        faces = os.path.join(case, "constant", "polyMesh", "faces")
+        text = fixtures.read(faces)
+        with open(faces, "w") as f:
+            f.write(text[:len(text) // 2])  # cut in the middle of the list
+        self.assertFails(self.run_dfPlot("vorticity", "-case", case), faces)
+        U = os.path.join(case, "2", "U")  # the latest time
+        with open(faces, "w") as f:
+            f.write(text)
+        with open(U, "w") as f:
+            f.write(fixtures.read(U).replace("internalField", "internalFeld"))
+        self.assertFails(self.run_dfPlot("vorticity", "-case", case), U, "internalField")
+
+    def test_badCommandLineIsStatus2(self):
+        for args in (["nosuchplot"], ["learning", "-nosuchoption"], ["forces", "-from"],
+                     ["forces", "-from", "soon"]):
+            r = self.run_dfPlot(*args)
+            self.assertEqual(r.returncode, 2, f"{args}: {r.stdout}{r.stderr}")
+            self.assertNotIn("Traceback", r.stderr)
+        r = self.run_dfPlot("-help")
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("vorticity", r.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
