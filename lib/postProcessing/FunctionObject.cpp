@@ -9,16 +9,19 @@ namespace dfdrl {
 DatFile::DatFile(const std::filesystem::path& file, const std::vector<std::string>& headerLines,
                  const std::vector<std::string>& columns)
     : path_(file) {
-    std::filesystem::create_directories(file.parent_path());
-    out_.open(file, std::ios::trunc);
-    if (!out_)
-        throw IOError(fmt::format("cannot write '{}'", file.string()));
     for (const std::string& line : headerLines)
-        out_ << "# " << line << '\n';
-    out_ << "# " << fmt::format("{}", fmt::join(columns, "\t")) << '\n';
+        header_ += "# " + line + '\n';
+    header_ += fmt::format("# {}\n", fmt::join(columns, "\t"));
 }
 
 void DatFile::writeRow(double time, const std::vector<double>& values) {
+    if (!out_.is_open()) {
+        std::filesystem::create_directories(path_.parent_path());
+        out_.open(path_, std::ios::trunc);
+        if (!out_)
+            throw IOError(fmt::format("cannot write '{}'", path_.string()));
+        out_ << header_;
+    }
     out_ << fmt::format("{:.10g}", time);
     for (double v : values)
         out_ << '\t' << fmt::format("{:.10g}", v);

@@ -35,7 +35,8 @@ private:
     std::string name_;
 };
 
-/// A .dat file under postProcessing/: header lines, then one row per execute().
+/// A .dat file under postProcessing/: header lines, then one row per execute(). The file is made
+/// with its first row, so that a run with nothing to do (already at endTime) leaves no empty one.
 class DatFile {
 public:
     DatFile(const std::filesystem::path& file, const std::vector<std::string>& headerLines,
@@ -45,6 +46,7 @@ public:
 
 private:
     std::filesystem::path path_;
+    std::string header_;
     std::ofstream out_;
 };
 
