@@ -187,11 +187,14 @@ class ForceHistory:
 
     def __init__(self, files):
         tables = [Table(f) for f in files]
-        starts = []
         for t in tables:
             t.require("Time", "Cd", "Cl")
-            if not len(t):
-                raise NothingToPlot(f"{t.path}: no rows")
+        # a restart that stopped before its first step leaves a header without rows: it adds nothing
+        if not any(len(t) for t in tables):
+            raise NothingToPlot(f"{tables[0].path}: no rows")
+        tables = [t for t in tables if len(t)]
+        starts = []
+        for t in tables:
             time = t.column("Time")
             bad = np.nonzero(np.diff(time) <= 0)[0]
             if bad.size:
