@@ -28,3 +28,5 @@ if(DFDRL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+# The Allrun scripts' shell functions live beside the applications they run.
+configure_file(etc/RunFunctions ${CMAKE_BINARY_DIR}/bin/RunFunctions COPYONLY)

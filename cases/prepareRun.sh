@@ -7,7 +7,8 @@
 set -euo pipefail
 caseDir=$(cd "$1" && pwd)
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${DFDRL_BIN:-$root/build/bin}
+export DFDRL_BIN=${DFDRL_BIN:-$root/build/bin}
+. "$DFDRL_BIN/RunFunctions"
 cd "$caseDir"
 if [[ ! -d run ]]; then
   cp -r "$root/tutorials/cylinder2D/Re100" run
@@ -16,5 +17,5 @@ if [[ ! -d run ]]; then
   sed -i 's/^endTime: .*/endTime: 10          # the stored developed state episodes start from/' run/system/controlDict
 fi
 cd run
-[[ -f constant/polyMesh/owner ]] || "$bin/cylinderMesh" -case . > log.cylinderMesh
-[[ -d 10 ]] || "$bin/cylinderFoamDRL" -case . > log.cylinderFoamDRL
+meshOnce > /dev/null
+[[ -d 10 ]] || runApplication cylinderFoamDRL > /dev/null

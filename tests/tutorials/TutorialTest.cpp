@@ -1,0 +1,88 @@
+// The tutorials as a user runs them: Allrun on a copy (mesh → uncontrolled flow → dfTrain →
+// dfEval → plots), then Allclean brings the folder back to exactly the files it started with.
+// Re100-quick runs unchanged; Re100 (75 min as shipped) runs from the plant tests' developed
+// coarse flow with a tiny training plan, so that what is checked is its Allrun and its files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "../control/PlantCase.hpp"
+#include "control/DrlTraining.hpp"
+
+namespace fs = std::filesystem;
+using namespace dfdrl::test;
+
+namespace {
+
+std::set<std::string> filesBelow(const fs::path& dir) {
+    std::set<std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file())
+            files.insert(fs::relative(e.path(), dir).string());
+    return files;
+}
+
+/// A clean copy of tutorials/cylinder2D/<name> in the temporary folder.
+fs::path copyOfTutorial(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("dfdrl_tutorial_" + name);
+    fs::remove_all(dir);
+    fs::copy(fs::path(DFDRL_SOURCE_DIR) / "tutorials/cylinder2D" / name, dir, fs::copy_options::recursive);
+    run((dir / "Allclean").string()); // the tutorial may have been run in place
+    return dir;
+}
+
+RunResult allrun(const fs::path& dir) {
+    return run("DFDRL_BIN=" + binDir.string() + " " + (dir / "Allrun").string());
+}
+
+/// What every tutorial's Allrun leaves: the logs, the training, the evaluation and the plots.
+void expectWorkflowOutputs(const fs::path& dir, int episodes, const std::string& output) {
+    for (const char* log : {"log.dfTrain", "log.dfEval", "log.dfPlot"})
+        EXPECT_TRUE(fs::exists(dir / log)) << log << "\n" << output;
+    EXPECT_EQ(dfdrl::readLearningCurve(dir / "training/learningCurve.dat").rows.size(), static_cast<std::size_t>(episodes));
+    EXPECT_TRUE(fs::exists(dir / "training/policy"));
+    EXPECT_NE(readFile(dir / "log.dfEval").find("drag reduction"), std::string::npos);
+    for (const char* png : {"learning.png", "forces.png", "psd.png", "vorticity.png"})
+        EXPECT_GT(fs::exists(dir / "plots" / png) ? fs::file_size(dir / "plots" / png) : 0u, 10000u) << png;
+}
+
+} // namespace
+
+TEST(Re100QuickTutorial, AllrunRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
+    const fs::path dir = copyOfTutorial("Re100-quick");
+    const std::set<std::string> before = filesBelow(dir);
+
+    const RunResult r = allrun(dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "5/U"));
+    expectWorkflowOutputs(dir, 40, r.output);
+
+    ASSERT_EQ(run((dir / "Allclean").string()).status, 0);
+    EXPECT_EQ(filesBelow(dir), before);
+}
+
+TEST(Re100Tutorial, AllrunRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
+    const fs::path dir = copyOfTutorial("Re100");
+    const std::set<std::string> before = filesBelow(dir);
+
+    // The developed coarse flow (t = 4) stands in for the mesh and the 16 000 uncontrolled
+    // steps; a training of two episodes of four actions for the 75 minutes.
+    const fs::path& developed = developedCase();
+    for (const char* part : {"constant/polyMesh", "4", "postProcessing"})
+        fs::copy(developed / part, dir / part, fs::copy_options::recursive);
+    substituteInFile(dir / "system/controlDict", "endTime: 8 ", "endTime: 4 ");
+    substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 4");
+    substituteInFile(dir / "constant/agentProperties", "\\[512, 512\\]", "[16, 16]");
+    substituteInFile(dir / "constant/agentProperties", "batchSize: 512", "batchSize: 4");
+    substituteInFile(dir / "constant/agentProperties", "warmupSteps: 1000", "warmupSteps: 4");
+    substituteInFile(dir / "constant/agentProperties", "episodes: 200", "episodes: 2");
+
+    const RunResult r = allrun(dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "log.cylinderMesh")) << "the mesh was there: Allrun must keep it";
+    expectWorkflowOutputs(dir, 2, r.output);
+
+    ASSERT_EQ(run((dir / "Allclean").string()).status, 0);
+    EXPECT_EQ(filesBelow(dir), before);
+}
