@@ -97,8 +97,8 @@ def trainingCase(root, name="trained"):
 
 def sweepCase(root):
     """A probeSweep case: sweep/<entry>/training/learningCurve.dat and sweep/summary.dat, L_III at three
-    θ and L_II at two N (N 8 listed as '-', its N in the entry's sensorProperties), DF and vanilla,
-    three seeds each."""
+    θ and L_II at two N (N 8 listed as '-', its N in the entry's sensorProperties, in the flow style
+    probeSweep writes), DF and vanilla, three seeds each."""
     case = os.path.join(root, "sweepCase")
     rows = ["# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then dfEval's drag "
             "reduction [%]", "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"]
@@ -110,7 +110,7 @@ def sweepCase(root):
                 curve = os.path.join(case, "sweep", name, "training", "learningCurve.dat")
                 learningCurve(curve, 30, hash((name, seed)) % 1000, gain + seed)
                 if parameter == "-":
-                    write(os.path.join(case, "sweep", name, "constant", "sensorProperties"), "layout: L_II\nN: 8\n")
+                    write(os.path.join(case, "sweep", name, "constant", "sensorProperties"), "# written by probeSweep\n{layout: L_II, N: 8}\n")
                 ret = gain + seed - 3 * (parameter == "theta 0")
                 cd = CD_BASELINE - 0.012 * (ret + 15) / 2
                 rows.append(f"{name}\t{layout}\t{parameter}\t{state}\t{seed}\t{cd:.6g}\t{ret:.6g}\t{0.9 - 0.01 * ret:.6g}"

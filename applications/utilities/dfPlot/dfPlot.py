@@ -747,7 +747,8 @@ def sweepParameter(summaryPath, name, layout, parameter):
     props = os.path.join(os.path.dirname(summaryPath), name, "constant", "sensorProperties")
     try:
         with open(props, encoding="utf-8") as f:
-            m = re.search(rf"^\s*{key}\s*:\s*([-+0-9.eE]+)", f.read(), re.M)
+            # block style (`N: 4`) or the flow style probeSweep writes (`{layout: L_II, N: 4}`)
+            m = re.search(rf"(?:^|[{{,])\s*{key}\s*:\s*([-+0-9.eE]+)", f.read(), re.M)
     except OSError:
         m = None
     return float(m.group(1)) if m else None
