@@ -47,7 +47,7 @@ std::vector<std::pair<std::string, YAML::Node>> expandLayout(const Dictionary& i
         layouts.emplace_back("", YAML::Clone(node));
         return layouts;
     }
-    for (const YAML::Node value : node[listKey]) {
+    for (const YAML::Node& value : node[listKey]) {
         YAML::Node one = YAML::Clone(node);
         one[listKey] = YAML::Clone(value);
         layouts.emplace_back(listKey + " " + value.as<std::string>(), one);
@@ -62,6 +62,16 @@ std::string entryName(const std::string& layout, const std::string& parameter, c
 }
 
 /// Means over the last `n` rows of columns of training/learningCurve.dat.
+/// The share of an entry's training done: the episodes in its learning curve over those its
+/// agentProperties plans (0 before the sub-case exists).
+double trainedShare(const fs::path& sub) {
+    if (!fs::exists(sub / "constant/agentProperties"))
+        return 0.0;
+    const long planned = rl::AgentProperties::readFile(sub / "constant/agentProperties").training.episodes;
+    const auto done = static_cast<double>(readLearningCurve(sub / "training/learningCurve.dat").rows.size());
+    return std::min(1.0, done / static_cast<double>(std::max(1L, planned)));
+}
+
 SweepResult readResult(const fs::path& sub) {
     const std::vector<std::vector<double>> rows = readLearningCurve(sub / "training/learningCurve.dat").rows;
     if (rows.empty())
@@ -195,6 +205,24 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path
     int finished = 0;
     std::string failure;
     const double start = wallTime();
+    // The ETA counts work in episodes, so that entries trained side by side (or resumed) count by
+    // the share still to run, not as whole entries.
+    const auto sharesNow = [&] {
+        std::vector<double> share;
+        for (std::size_t i : todo)
+            share.push_back(trainedShare(sweepDir / plan.entries[i].name));
+        return share;
+    };
+    const std::vector<double> shareAtStart = sharesNow();
+    const auto eta = [&] { // under the mutex
+        const std::vector<double> share = sharesNow();
+        double done = 0.0, left = 0.0;
+        for (std::size_t k = 0; k < share.size(); ++k) {
+            done += share[k] - shareAtStart[k];
+            left += 1.0 - share[k];
+        }
+        return done > 0.0 ? formatDuration((wallTime() - start) * left / done) : std::string("-");
+    };
     const auto writeSummary = [&] { // under the mutex
         std::string text = "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
                            "dfEval's drag reduction [%]\n# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl"
@@ -239,11 +267,9 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path
             writeSummary();
             ++finished;
             const SweepResult r = readResult(sub);
-            const double elapsed = wallTime() - start;
             log::info("[{}/{}] {}: drag reduction {:.2f} %, last-10 mean Cd {:.4f}, std Cl {:.3f} ({}{})  ETA {}",
                       finished, todo.size(), entry.name, r.dragReduction, r.meanCd, r.stdCl,
-                      formatDuration(wallTime() - t0), resume ? ", resumed" : "",
-                      formatDuration(elapsed / finished * static_cast<double>(todo.size() - finished)));
+                      formatDuration(wallTime() - t0), resume ? ", resumed" : "", eta());
         }
     };
     std::vector<std::thread> workers;
