@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
         {"writeInterval", true, "simulated time between written fields (default: only the end)"},
         {"output", true, "the evaluation case folder (default: DIR/evaluation; replaced)"},
         {"from", true, "start of the summary window (default: the middle of the run)"},
+        {"segment", true, "Welch segment of the PSD in time units (default: the whole summary window)"},
     };
     return runApplication(argc, argv, "dfEval", "Runs a trained policy on the cylinder and summarises the forces.",
                           options, [](const ApplicationArgs& args) {
@@ -63,17 +64,26 @@ int main(int argc, char** argv) {
         before.from = evaluation.startTime - env.baselineWindow;
         before.to = evaluation.startTime;
         const ForceHistory stored = ForceHistory::readFunctionObject(args.caseDir, function);
+        const ForceHistory controlled = ForceHistory::readFunctionObject(evaluation.dir, function);
+        const ForceHistory windowed = controlled.window(window.from, window.to);
+        // One Hann segment over each whole window by default: an evaluation spans a few shedding
+        // periods, and the usual quarter-length segments would leave bins as wide as St itself.
+        if (args.has("segment")) {
+            window.welch.segmentTime = args.positiveNumber("segment", 1.0);
+            before.welch = window.welch;
+        } else {
+            window.welch.segmentSamples = windowed.time().size();
+            before.welch.segmentSamples = stored.window(before.from, before.to).time().size();
+        }
         const ForceSummary uncontrolled = forceSummary(stored, before);
         // The drag reduction is against the reward's baseline (whole lift periods of the stored run).
         const double baseline = baselineDrag(stored, before.from, before.to);
-        const ForceHistory controlled = ForceHistory::readFunctionObject(evaluation.dir, function);
         const ForceSummary s = forceSummary(controlled, window, baseline);
 
         const std::filesystem::path out = evaluation.dir / "postProcessing" / function;
         writeForceSummary(out / "summary.dat", s, controlled.describeSources(), window,
                           fmt::format("{}, whole lift periods of [{:g}, {:g}]", stored.describeSources(), before.from,
                                       before.to));
-        const ForceHistory windowed = controlled.window(window.from, window.to);
         writeForceSpectra(out / "spectrum/psd.dat", windowed, forceSpectra(windowed, window.welch), window.welch,
                           window.lRef, window.UInf);
 
