@@ -4,6 +4,12 @@
 
 namespace dfdrl {
 
+Vector tangentialOffset(const PolyMesh& mesh, Label face) {
+    const Vector r = mesh.faceCentres()[face] - mesh.cellCentres()[mesh.owner()[face]];
+    const Vector n = mesh.faceAreas()[face].normalized();
+    return r - r.dot(n) * n;
+}
+
 BoundaryCondition::BoundaryCondition(const PolyMesh& mesh, Label patch, int nComponents)
     : mesh_(mesh), patch_(patch), nComponents_(nComponents) {
     const Label n = mesh.patches()[patch].size;
@@ -17,12 +23,7 @@ void BoundaryCondition::evaluate(const Eigen::MatrixXd& cellValues, Eigen::Ref<E
     const auto& owner = mesh_.owner();
     for (Label i = 0; i < p.size; ++i) {
         const Label f = p.start + i, c = owner[f];
-        Vector t = Vector::Zero();
-        if (grad) {
-            const Vector r = mesh_.faceCentres()[f] - mesh_.cellCentres()[c];
-            const Vector n = mesh_.faceAreas()[f].normalized();
-            t = r - r.dot(n) * n;
-        }
+        const Vector t = grad ? tangentialOffset(mesh_, f) : Vector::Zero();
         for (int k = 0; k < nComponents_; ++k) {
             double extrapolated = cellValues(c, k);
             if (grad)

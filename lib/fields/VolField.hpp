@@ -25,6 +25,11 @@ namespace dfdrl {
 /// so that one cell's gradient is contiguous in the face loops).
 using CellGradients = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// The part of the offset r = x_f − x_P from boundary face f's owner centre to the face centre that
+/// lies in the face's plane, t = r − (r·n) n: what extrapolation with zero normal gradient goes
+/// along.  Zero on boundary cells whose centre is on the face normal.
+Vector tangentialOffset(const PolyMesh& mesh, Label face);
+
 class BoundaryCondition {
 public:
     BoundaryCondition(const PolyMesh& mesh, Label patch, int nComponents);

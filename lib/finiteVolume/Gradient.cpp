@@ -1,6 +1,9 @@
 #include "finiteVolume/Gradient.hpp"
 
 #include <cassert>
+#include <cmath>
+
+#include <Eigen/LU>
 
 #include "core/Error.hpp"
 
@@ -150,6 +153,67 @@ void cellGradient(const FvGeometry& geo, const VolField& field, GradientScheme s
         for (int c = 0; c < nc; ++c)
             for (int d = 0; d < 3; ++d)
                 grad(P, 3 * c + d) = solD[d] ? grad(P, 3 * c + d) / V[P] : 0.0;
+}
+
+BoundaryConsistentGradient::BoundaryConsistentGradient(const FvGeometry& geo, const VolField& field,
+                                                       GradientScheme scheme)
+    : geo_(geo), scheme_(scheme), nComponents_(field.nComponents()) {
+    const PolyMesh& mesh = geo.mesh();
+    const int nc = nComponents_;
+    const Eigen::Vector3i& solD = mesh.solutionDirections();
+    const Vector resolved = solD.cast<double>();
+    const auto& active = geo.activeBoundaryFaces();
+    std::vector<Label> slot(mesh.nCells(), -1);
+    std::vector<Eigen::Matrix3d> sums; // Σ_b (1 − w_b) e_b t_bᵀ, per corrected cell and component
+    for (std::size_t i = 0; i < active.size(); ++i) {
+        const Label f = active[i].face, P = mesh.owner()[f];
+        const BoundaryCondition* bc = field.condition(active[i].patch);
+        if (!bc)
+            continue;
+        const Vector t = tangentialOffset(mesh, f);
+        const Vector r = mesh.faceCentres()[f] - mesh.cellCentres()[P];
+        if (t.squaredNorm() <= 1e-24 * r.squaredNorm())
+            continue; // centre on the normal: extrapolation is plain copying
+        const Vector eAll = scheme == GradientScheme::leastSquares ? geo.lsBoundary()[i]
+                                                                   : Vector(mesh.faceAreas()[f] / mesh.cellVolumes()[P]);
+        const Vector e = eAll.cwiseProduct(resolved);
+        const Label local = f - bc->patch().start;
+        for (int c = 0; c < nc; ++c) {
+            const double extrapolated = 1.0 - bc->valueFraction()(local, c);
+            if (extrapolated == 0.0 || (nc == 3 && !solD[c]))
+                continue;
+            if (slot[P] < 0) {
+                slot[P] = static_cast<Label>(cells_.size());
+                cells_.push_back(P);
+                sums.resize(sums.size() + nc, Eigen::Matrix3d::Zero());
+            }
+            sums[slot[P] * nc + c] += extrapolated * e * t.transpose();
+        }
+    }
+    inverse_.resize(sums.size());
+    for (std::size_t j = 0; j < sums.size(); ++j) {
+        const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() - sums[j];
+        // |1 − t·e| is near 1 on any sensible cell; a degenerate one keeps the uncorrected gradient.
+        inverse_[j] = Eigen::Matrix3d::Identity();
+        if (std::abs(A.determinant()) > 1e-6)
+            inverse_[j] = A.inverse();
+    }
+}
+
+void BoundaryConsistentGradient::evaluate(VolField& field, CellGradients& grad) const {
+    assert(field.nComponents() == nComponents_);
+    field.evaluateBoundary();
+    cellGradient(geo_, field, scheme_, grad);
+    if (cells_.empty())
+        return;
+    const int nc = nComponents_;
+    for (std::size_t i = 0; i < cells_.size(); ++i)
+        for (int c = 0; c < nc; ++c) {
+            Eigen::Map<Vector> g(grad.data() + cells_[i] * 3 * nc + 3 * c);
+            const Vector g0 = g;
+            g = inverse_[i * nc + c] * g0;
+        }
+    field.evaluateBoundary(&grad);
 }
 
 } // namespace dfdrl

@@ -80,3 +80,99 @@ TEST(Gradient, LeastSquaresExactOn3DPrisms) {
     s.triangles = true;
     expectExactOnLinearField(s);
 }
+
+namespace {
+
+// φ = a·x with a normal to the x patches: fixedValue (exact values) on left/right, zeroGradient on
+// the others, where ∂φ/∂n = 0 holds.  The prisms' boundary-cell centres sit h/6 off the face
+// normals, so a zero-gradient face value must be extrapolated along the face with ∇φ_P.
+void expectConsistentOnLinearField(const BoxMeshSettings& s, GradientScheme scheme, int nComponents) {
+    const PolyMesh mesh = buildBoxMesh(s);
+    const FvGeometry geo(mesh);
+    // component c: φ_c = slopes[c] x + c; a 2D mesh resolves no gradient of the z component
+    const Eigen::Vector3d slopes(1.5, -0.7, s.twoD ? 0.0 : 0.25);
+    auto exact = [&](const Vector& x, int c) { return slopes[c] * x.x() + c; };
+    VolField phi("phi", mesh, nComponents, {0, 0, 0, 0, 0, 0, 0});
+    for (Label c = 0; c < mesh.nCells(); ++c)
+        for (int k = 0; k < nComponents; ++k)
+            phi.cells()(c, k) = exact(mesh.cellCentres()[c], k);
+    for (Label i = 0; i < static_cast<Label>(mesh.patches().size()); ++i) {
+        const Patch& patch = mesh.patches()[i];
+        if (patch.type == "empty")
+            continue;
+        if (patch.name == "left" || patch.name == "right") {
+            Eigen::MatrixXd values(patch.size, nComponents);
+            for (Label j = 0; j < patch.size; ++j)
+                for (int k = 0; k < nComponents; ++k)
+                    values(j, k) = exact(mesh.faceCentres()[patch.start + j], k);
+            phi.setCondition(i, std::make_unique<FixedValueCondition>(mesh, i, values));
+        } else {
+            phi.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, nComponents));
+        }
+    }
+    const BoundaryConsistentGradient gradient(geo, phi, scheme);
+    EXPECT_TRUE(gradient.correctsAnyCell());
+    CellGradients grad;
+    gradient.evaluate(phi, grad);
+    const Label nI = mesh.nInternalFaces();
+    for (Label c = 0; c < mesh.nCells(); ++c)
+        for (int k = 0; k < nComponents; ++k) {
+            EXPECT_NEAR(grad(c, 3 * k), slopes[k], 1e-9) << "cell " << c << " comp " << k;
+            EXPECT_NEAR(grad(c, 3 * k + 1), 0.0, 1e-9) << "cell " << c << " comp " << k;
+            EXPECT_NEAR(grad(c, 3 * k + 2), 0.0, 1e-9) << "cell " << c << " comp " << k;
+        }
+    for (const Patch& patch : mesh.patches()) {
+        if (patch.type == "empty")
+            continue;
+        for (Label f = patch.start; f < patch.end(); ++f)
+            for (int k = 0; k < nComponents; ++k)
+                EXPECT_NEAR(phi.boundary()(f - nI, k), exact(mesh.faceCentres()[f], k), 1e-12)
+                    << patch.name << " face " << f << " comp " << k;
+    }
+}
+
+} // namespace
+
+TEST(BoundaryConsistentGradient, ExactOnLinearFieldOnPrisms) {
+    BoxMeshSettings s;
+    s.nx = 8;
+    s.ny = 4;
+    s.triangles = true;
+    expectConsistentOnLinearField(s, GradientScheme::leastSquares, 1);
+    expectConsistentOnLinearField(s, GradientScheme::leastSquares, 3);
+    // Gauss linear is exact here too: these prisms' internal face centres are midway between the cells.
+    expectConsistentOnLinearField(s, GradientScheme::gaussLinear, 1);
+}
+
+TEST(BoundaryConsistentGradient, ExactOnLinearFieldOnRandomPrisms) {
+    BoxMeshSettings s;
+    s.nx = 6;
+    s.ny = 6;
+    s.randomDistortion = true;
+    s.distortion = 0.1;
+    s.triangles = true;
+    expectConsistentOnLinearField(s, GradientScheme::leastSquares, 3);
+}
+
+TEST(BoundaryConsistentGradient, ExactOnLinearFieldOn3DPrisms) {
+    BoxMeshSettings s;
+    s.nx = 4;
+    s.ny = 3;
+    s.nz = 2;
+    s.twoD = false;
+    s.max = Vector(1, 1, 1);
+    s.triangles = true;
+    expectConsistentOnLinearField(s, GradientScheme::leastSquares, 3);
+}
+
+TEST(BoundaryConsistentGradient, NothingToCorrectOnUniformHexes) {
+    BoxMeshSettings s;
+    s.nx = 4;
+    s.ny = 3;
+    const PolyMesh mesh = buildBoxMesh(s);
+    const FvGeometry geo(mesh);
+    VolField phi("phi", mesh, 1, {0, 0, 0, 0, 0, 0, 0});
+    for (Label i = 0; i < 4; ++i)
+        phi.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 1));
+    EXPECT_FALSE(BoundaryConsistentGradient(geo, phi, GradientScheme::leastSquares).correctsAnyCell());
+}
