@@ -56,6 +56,12 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
         dp_.setCondition(i, std::make_unique<DeltaCondition>(mesh, i, fixed));
     }
 
+    gradientU_ = std::make_unique<BoundaryConsistentGradient>(geo_, U_, settings_.gradient);
+    gradientP_ = std::make_unique<BoundaryConsistentGradient>(geo_, p_, settings_.gradient);
+    gradientDp_ = std::make_unique<BoundaryConsistentGradient>(geo_, dp_, settings_.gradient);
+    skewedVelocityBoundary_ = gradientU_->correctsAnyCell();
+    keepVelocityGradient_ = !geo_.isOrthogonal() || skewedVelocityBoundary_;
+
     const Label n = mesh.nCells(), nB = mesh.nFaces() - mesh.nInternalFaces();
     conv_.setZero(n, 3);
     convOld_.setZero(n, 3);
@@ -72,12 +78,13 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
 }
 
 void IncompressibleFlow::evaluateVelocityBoundary() {
-    U_.evaluateBoundary();
-    if (!geo_.isOrthogonal()) { // second-order extrapolation to zero-gradient faces of skewed cells
-        cellGradient(geo_, U_, settings_.gradient, gradU_);
-        U_.evaluateBoundary(&gradU_);
-    }
+    if (keepVelocityGradient_) // the non-orthogonal correction needs ∇U, skewed boundary faces too
+        gradientU_->evaluate(U_, gradU_);
+    else
+        U_.evaluateBoundary();
 }
+
+void IncompressibleFlow::evaluatePressureBoundary() { gradientP_->evaluate(p_, gradP_); }
 
 void IncompressibleFlow::buildMatrices() {
     const Label n = mesh_.nCells();
@@ -133,6 +140,7 @@ void IncompressibleFlow::setTime(double t, long index) {
     U_.updateBoundary(time_);
     evaluateVelocityBoundary();
     p_.updateBoundary(time_);
+    evaluatePressureBoundary();
 }
 
 void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
@@ -222,9 +230,9 @@ void IncompressibleFlow::predictVelocity() {
     // Explicit terms at tⁿ: convection (Adams–Bashforth) and half the diffusion.
     {
         ScopedTimer t(timers_["explicit terms"]);
-        // On a non-orthogonal mesh gradU_ holds ∇uⁿ (evaluateVelocityBoundary); linearUpwind needs it too.
+        // gradU_ holds ∇uⁿ where evaluateVelocityBoundary keeps it; linearUpwind needs it too.
         const bool nonOrth = !geo_.isOrthogonal(), upwind = settings_.convection == "linearUpwind";
-        if (upwind && !nonOrth)
+        if (upwind && !keepVelocityGradient_)
             cellGradient(geo_, U_, settings_.gradient, gradU_);
         // conv_ = C(uⁿ); rhsU_ = ν/2 ∇²uⁿ with the non-orthogonal part of the implicit half lagged
         // to tⁿ (so ν in all)
@@ -233,7 +241,7 @@ void IncompressibleFlow::predictVelocity() {
         else
             nonOrth ? explicitFaceTerms<false, true>() : explicitFaceTerms<false, false>();
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
-        cellGradient(geo_, p_, settings_.gradient, gradP_);
+        // gradP_ = ∇pⁿ⁻½, left by correct() (or setTime)
         for (Label P = 0; P < n; ++P)
             for (int c : components_)
                 rhsU_(P, c) += V[P] / dt * U_.cells()(P, c) - c0 * conv_(P, c) - c1 * convOld_(P, c) -
@@ -285,9 +293,13 @@ void IncompressibleFlow::computePredictedFluxes() {
     const Eigen::MatrixXd& p = p_.cells();
     const Eigen::MatrixXd& pb = p_.boundary();
 
+    // u* on the boundary; where it is extrapolated off the face normal, along t with ∇uⁿ for ∇u*
+    // (they differ by O(Δt) in a term of O(h)): copying u*_P instead puts an O(h) error into the
+    // outlet fluxes, and the solution is first order.
+    const CellGradients* skewGradient = skewedVelocityBoundary_ ? &gradU_ : nullptr;
     for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi)
         if (const BoundaryCondition* bc = U_.condition(pi))
-            bc->evaluate(Ustar_, UstarB_.middleRows(bc->patch().start - nI, bc->size()));
+            bc->evaluate(Ustar_, UstarB_.middleRows(bc->patch().start - nI, bc->size()), skewGradient);
 
     divStar_.setZero();
     // Rhie–Chow: the face flux of u* with the cell pressure gradient swapped for the compact
@@ -354,12 +366,10 @@ void IncompressibleFlow::solvePressureCorrection() {
     assembleRhs();
     pressureSolver_->solve(rhsP_, dp_.cells());
     for (int corr = 0; corr < nCorr; ++corr) {
-        dp_.evaluateBoundary();
-        cellGradient(geo_, dp_, settings_.gradient, gradDp_);
+        gradientDp_->evaluate(dp_, gradDp_);
         assembleRhs();
         pressureSolver_->solve(rhsP_, dp_.cells());
     }
-    dp_.evaluateBoundary();
 }
 
 void IncompressibleFlow::correct(bool updatePressure) {
@@ -374,7 +384,7 @@ void IncompressibleFlow::correct(bool updatePressure) {
     const Eigen::MatrixXd& dpb = dp_.boundary();
     const bool nonOrth = !geo_.isOrthogonal();
 
-    cellGradient(geo_, dp_, settings_.gradient, gradDp_);
+    gradientDp_->evaluate(dp_, gradDp_); // and δp's boundary values
     // The new fluxes, and per cell Σ|φ| and Σφ for checkDivergence() in the same pass.
     sumAbsPhi_.setZero(mesh_.nCells());
     netPhi_.setZero(mesh_.nCells());
@@ -408,6 +418,7 @@ void IncompressibleFlow::correct(bool updatePressure) {
     if (updatePressure) {
         p_.cells().col(0) += dp.col(0);
         p_.updateBoundary(time_ + dt);
+        evaluatePressureBoundary();
     }
 }
 
@@ -472,10 +483,10 @@ const StepReport& IncompressibleFlow::advance() {
 
 void IncompressibleFlow::initialiseFluxes() {
     U_.updateBoundary(time_);
+    evaluateVelocityBoundary(); // U may have been set since setTime
     Ustar_ = U_.cells();
     gradP_.setZero(mesh_.nCells(), 3); // project without pressure smoothing
     const Eigen::MatrixXd pSave = p_.cells();
-    const Eigen::MatrixXd pbSave = p_.boundary();
     p_.cells().setZero();
     p_.boundary().setZero();
     const double t0 = time_;
@@ -485,7 +496,7 @@ void IncompressibleFlow::initialiseFluxes() {
     correct(false);
     time_ = t0;
     p_.cells() = pSave;
-    p_.boundary() = pbSave;
+    evaluatePressureBoundary(); // its boundary values and gradP_, zeroed for the projection
     setOldPressureCorrection(Eigen::VectorXd::Zero(mesh_.nCells())); // the projection's δp is no guess for step 1
 }
 
@@ -493,13 +504,12 @@ void IncompressibleFlow::setOldPressureCorrection(const Eigen::VectorXd& dp) {
     if (dp.size() != mesh_.nCells())
         throw Error("setOldPressureCorrection: wrong size");
     dp_.cells().col(0) = dp;
-    dp_.evaluateBoundary();
-    cellGradient(geo_, dp_, settings_.gradient, gradDp_);
+    gradientDp_->evaluate(dp_, gradDp_);
 }
 
 FlowState IncompressibleFlow::saveState() const {
     return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), dp_.cells(), dp_.boundary(),
-                     phi_, convOld_, haveOld_, gradU_, gradDp_, time_, timeIndex_};
+                     phi_, convOld_, haveOld_, gradU_, gradP_, gradDp_, time_, timeIndex_};
 }
 
 void IncompressibleFlow::restoreState(const FlowState& s) {
@@ -515,6 +525,7 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
     convOld_ = s.convOld;
     haveOld_ = s.haveOld;
     gradU_ = s.gradU;
+    gradP_ = s.gradP;
     gradDp_ = s.gradDp;
     time_ = s.time;
     timeIndex_ = s.timeIndex;

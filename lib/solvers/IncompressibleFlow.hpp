@@ -10,7 +10,10 @@
 //   correct  pⁿ⁺½ = pⁿ⁻½ + δp
 // On a fixed mesh and Δt both matrices — V/Δt + ν/2 (−∇²) for the velocity components and
 // −∇² for δp — are constant: they are factorised once and back-substituted every step.
-// Non-orthogonal parts of the Laplacians are explicit corrections (see FvGeometry).
+// Non-orthogonal parts of the Laplacians are explicit corrections (see FvGeometry).  The boundary
+// values of U, p and δp are evaluated together with their cell gradients
+// (BoundaryConsistentGradient), so zero-gradient faces off their cells' normals (prisms) stay
+// second order.
 #include <memory>
 #include <string>
 
@@ -49,7 +52,7 @@ struct FlowState {
     Eigen::VectorXd phi;
     Eigen::MatrixXd convOld;
     bool haveOld = false;
-    CellGradients gradU, gradDp;
+    CellGradients gradU, gradP, gradDp;
     double time = 0.0;
     long timeIndex = 0;
 };
@@ -117,6 +120,8 @@ private:
     // Boundary values of U from its cells (with the skew correction), and gradU_ = ∇U, the same
     // way after every step and on (re)start so that a restart continues bit for bit.
     void evaluateVelocityBoundary();
+    // The same for p and gradP_ = ∇p, whenever p changes.
+    void evaluatePressureBoundary();
 
     // k_f·(∇φ)_f of one component on an internal face, the face gradient interpolated from the cells.
     inline double nonOrthFlux(Label face, const CellGradients& grad, int component) const;
@@ -137,6 +142,11 @@ private:
     long timeIndex_ = 0;
 
     bool haveOld_ = false; // convOld_ holds C(uⁿ⁻¹)
+
+    // Gradients consistent with the boundary values (finiteVolume/Gradient.hpp), one per field.
+    std::unique_ptr<BoundaryConsistentGradient> gradientU_, gradientP_, gradientDp_;
+    bool keepVelocityGradient_ = false; // gradU_ is kept current with U (non-orthogonal or skewed boundary)
+    bool skewedVelocityBoundary_ = false; // some extrapolated face of U is off its owner's normal
 
     // work arrays
     Eigen::MatrixXd conv_, convOld_;

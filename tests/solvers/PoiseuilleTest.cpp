@@ -85,3 +85,5 @@ void expectSecondOrder(double distortion, bool triangles) {
 
 TEST(Poiseuille, SecondOrderOnUniformHexes) { expectSecondOrder(0.0, false); }
 TEST(Poiseuille, SecondOrderOnDistortedHexes) { expectSecondOrder(0.04, false); }
+// Quads split into two triangular prisms: boundary-cell centres sit h/6 off the face normals.
+TEST(Poiseuille, SecondOrderOnPrisms) { expectSecondOrder(0.0, true); }
