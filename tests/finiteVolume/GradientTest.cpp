@@ -39,6 +39,34 @@ void expectExactOnLinearField(const BoxMeshSettings& s) {
             }
 }
 
+// Prisms from quads whose interior points are displaced at random by up to 0.1 h.
+BoxMeshSettings randomPrisms() {
+    BoxMeshSettings s;
+    s.nx = 6;
+    s.ny = 6;
+    s.randomDistortion = true;
+    s.distortion = 0.1;
+    s.triangles = true;
+    return s;
+}
+
+BoxMeshSettings unitCube(int nx, int ny, int nz) {
+    BoxMeshSettings s;
+    s.nx = nx;
+    s.ny = ny;
+    s.nz = nz;
+    s.twoD = false;
+    s.max = Vector(1, 1, 1);
+    return s;
+}
+
+// Three layers of prisms in a unit cube.
+BoxMeshSettings prisms3D() {
+    BoxMeshSettings s = unitCube(4, 4, 3);
+    s.triangles = true;
+    return s;
+}
+
 } // namespace
 
 TEST(Gradient, LeastSquaresExactOnDistortedHexes) {
@@ -49,37 +77,15 @@ TEST(Gradient, LeastSquaresExactOnDistortedHexes) {
     expectExactOnLinearField(s);
 }
 
-TEST(Gradient, LeastSquaresExactOnRandomPrisms) {
-    BoxMeshSettings s;
-    s.nx = 6;
-    s.ny = 6;
-    s.randomDistortion = true;
-    s.distortion = 0.1;
-    s.triangles = true;
-    expectExactOnLinearField(s);
-}
+TEST(Gradient, LeastSquaresExactOnRandomPrisms) { expectExactOnLinearField(randomPrisms()); }
 
 TEST(Gradient, LeastSquaresExactOnDistorted3DHexes) {
-    BoxMeshSettings s;
-    s.nx = 5;
-    s.ny = 4;
-    s.nz = 3;
-    s.twoD = false;
-    s.max = Vector(1, 1, 1);
+    BoxMeshSettings s = unitCube(5, 4, 3);
     s.distortion = 0.05;
     expectExactOnLinearField(s);
 }
 
-TEST(Gradient, LeastSquaresExactOn3DPrisms) {
-    BoxMeshSettings s;
-    s.nx = 4;
-    s.ny = 4;
-    s.nz = 3;
-    s.twoD = false;
-    s.max = Vector(1, 1, 1);
-    s.triangles = true;
-    expectExactOnLinearField(s);
-}
+TEST(Gradient, LeastSquaresExactOn3DPrisms) { expectExactOnLinearField(prisms3D()); }
 
 namespace {
 
@@ -145,24 +151,11 @@ TEST(BoundaryConsistentGradient, ExactOnLinearFieldOnPrisms) {
 }
 
 TEST(BoundaryConsistentGradient, ExactOnLinearFieldOnRandomPrisms) {
-    BoxMeshSettings s;
-    s.nx = 6;
-    s.ny = 6;
-    s.randomDistortion = true;
-    s.distortion = 0.1;
-    s.triangles = true;
-    expectConsistentOnLinearField(s, GradientScheme::leastSquares, 3);
+    expectConsistentOnLinearField(randomPrisms(), GradientScheme::leastSquares, 3);
 }
 
 TEST(BoundaryConsistentGradient, ExactOnLinearFieldOn3DPrisms) {
-    BoxMeshSettings s;
-    s.nx = 4;
-    s.ny = 3;
-    s.nz = 2;
-    s.twoD = false;
-    s.max = Vector(1, 1, 1);
-    s.triangles = true;
-    expectConsistentOnLinearField(s, GradientScheme::leastSquares, 3);
+    expectConsistentOnLinearField(prisms3D(), GradientScheme::leastSquares, 3);
 }
 
 TEST(BoundaryConsistentGradient, NothingToCorrectOnUniformHexes) {

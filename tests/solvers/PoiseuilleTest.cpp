@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ChannelMesh.hpp"
 #include "finiteVolume/StandardConditions.hpp"
-#include "mesh/BoxMesh.hpp"
 #include "solvers/IncompressibleFlow.hpp"
 
 using namespace dfdrl;
@@ -43,13 +43,7 @@ struct ChannelResult {
 };
 
 ChannelResult runChannel(int ny, double distortion, bool triangles) {
-    BoxMeshSettings s;
-    s.max = Vector(2.0, 1.0, 0.1);
-    s.nx = 2 * ny;
-    s.ny = ny;
-    s.distortion = distortion;
-    s.triangles = triangles;
-    const Channel ch(s);
+    const Channel ch(test::channelMesh(ny, distortion, triangles));
     const double Um = 1.0, nu = 0.1, H = 1.0;
     auto flow = makeChannelFlow(ch.mesh, Um, nu, 0.1 / ny);
     for (int i = 0; i < 200 * ny; ++i) // t = 20: the slowest mode has decayed by e^-20

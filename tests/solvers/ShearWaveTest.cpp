@@ -10,8 +10,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ChannelMesh.hpp"
 #include "finiteVolume/StandardConditions.hpp"
-#include "mesh/BoxMesh.hpp"
 #include "solvers/IncompressibleFlow.hpp"
 
 using namespace dfdrl;
@@ -46,13 +46,7 @@ private:
 // Max |u − u_exact| over the cells at t = 1.
 double shearWaveError(int ny, bool triangles, double distortion) {
     const ShearWave wave;
-    BoxMeshSettings s;
-    s.max = Vector(2.0, 1.0, 0.1);
-    s.nx = 2 * ny;
-    s.ny = ny;
-    s.triangles = triangles;
-    s.distortion = distortion;
-    const PolyMesh mesh = buildBoxMesh(s);
+    const PolyMesh mesh = buildBoxMesh(test::channelMesh(ny, distortion, triangles));
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
     const Label left = mesh.findPatch("left"), right = mesh.findPatch("right");
@@ -70,7 +64,7 @@ double shearWaveError(int ny, bool triangles, double distortion) {
         U.cells().row(c) = wave.velocity(mesh.cellCentres()[c], 0.0).transpose();
     IncompressibleFlowSettings settings;
     settings.nu = wave.nu;
-    settings.deltaT = 0.1 / ny; // as in the Poiseuille test; ν Δt / h² = 0.01 ny (prism runs went unstable near 1.3)
+    settings.deltaT = 0.1 / ny; // as in the Poiseuille test; ν Δt / h² = 0.01 ny, far from where prisms go unstable
     IncompressibleFlow flow(mesh, std::move(U), std::move(p), settings);
     flow.initialiseFluxes();
     for (int i = 0; i < 10 * ny; ++i)
