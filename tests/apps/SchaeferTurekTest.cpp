@@ -5,6 +5,8 @@
 
 #include "AppTestSupport.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,9 +23,11 @@ namespace {
 
 /// Runs the tutorial with `preset` to `endTime` and returns the statistics over t >= from.
 ForceStatistics runSchaeferTurek(const std::string& preset, double endTime, double from) {
-    const fs::path dir = fs::temp_directory_path() / ("dfdrl_st96_" + preset);
+    // per process: two checkouts (or worktrees) may run this test at once
+    const fs::path dir = fs::temp_directory_path() / ("dfdrl_st96_" + preset + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(re100Tutorial, dir, fs::copy_options::recursive);
+    EXPECT_EQ(std::system(((dir / "Allclean").string() + " > /dev/null 2>&1").c_str()), 0); // run in place before?
     substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: " + preset);
     substituteInFile(dir / "system/controlDict", "endTime: 8", "endTime: " + std::to_string(endTime));
     substituteInFile(dir / "system/controlDict", "writeInterval: 1 ", "writeInterval: 100 ");
@@ -48,6 +52,8 @@ ForceStatistics runSchaeferTurek(const std::string& preset, double endTime, doub
     const ForceStatistics s = forceStatistics(t, cd, cl, from, 0.1, 1.0);
     std::printf("%s: Cd max %.4f mean %.4f, Cl max %.4f, St %.4f over %d periods\n", preset.c_str(), s.maxCd,
                 s.meanCd, s.maxCl, s.strouhal, s.periods);
+    if (!::testing::Test::HasFailure())
+        fs::remove_all(dir); // kept for a look when the run failed
     return s;
 }
 
