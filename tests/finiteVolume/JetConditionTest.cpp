@@ -3,6 +3,8 @@
 // patch entries (restart), bad input, the control handle, and a short coupled run.
 #include <gtest/gtest.h>
 
+#include "../ErrorMessage.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include "solvers/IncompressibleFlow.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::errorOf;
 
 namespace {
 
@@ -55,15 +58,6 @@ std::unique_ptr<BoundaryCondition> create(const PolyMesh& mesh, const std::strin
                                           int nComponents = 3) {
     return boundaryConditions().create(d.word("type"), d.location("type"), mesh, mesh.findPatch(patch),
                                        nComponents, d);
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError)";
 }
 
 bool contains(const std::string& s, const std::string& part) {

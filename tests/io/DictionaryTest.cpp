@@ -1,18 +1,13 @@
 #include <gtest/gtest.h>
 
+#include "../ErrorMessage.hpp"
+
 #include "io/Dictionary.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::errorOf;
 
 namespace {
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
 const char* controlDict = R"(application: cylinderFoamDRL
 deltaT: 5.0e-4
 endTime: 1
@@ -38,14 +33,14 @@ TEST(Dictionary, ReadsTypedValues) {
 
 TEST(Dictionary, MissingKeyNamesFileLineAndKey) {
     const Dictionary d = Dictionary::fromString(controlDict, "system/controlDict");
-    const std::string m = messageOf([&] { d.subDict("solvers").subDict("p").get<double>("tolerance"); });
+    const std::string m = errorOf([&] { d.subDict("solvers").subDict("p").get<double>("tolerance"); });
     EXPECT_NE(m.find("system/controlDict:5:solvers.p.tolerance"), std::string::npos) << m;
     EXPECT_NE(m.find("missing"), std::string::npos) << m;
 }
 
 TEST(Dictionary, WrongTypeIsAnError) {
     const Dictionary d = Dictionary::fromString(controlDict, "system/controlDict");
-    const std::string m = messageOf([&] { d.get<double>("application"); });
+    const std::string m = errorOf([&] { d.get<double>("application"); });
     EXPECT_NE(m.find("system/controlDict:1:application"), std::string::npos) << m;
     EXPECT_NE(m.find("expected a number"), std::string::npos) << m;
     EXPECT_THROW(d.get<Vector>("solvers"), InputError);
@@ -55,14 +50,14 @@ TEST(Dictionary, UnreadKeyIsATypoWithSuggestion) {
     const Dictionary d = Dictionary::fromString("deltaT: 1\nendTyme: 2\n", "system/controlDict");
     d.get<double>("deltaT");
     d.getOr<double>("endTime", 1.0);
-    const std::string m = messageOf([&] { d.checkAllRead(); });
+    const std::string m = errorOf([&] { d.checkAllRead(); });
     EXPECT_NE(m.find("system/controlDict:2:endTyme"), std::string::npos) << m;
     EXPECT_NE(m.find("did you mean 'endTime'"), std::string::npos) << m;
 }
 
 TEST(Dictionary, ChoicesAndRanges) {
     const Dictionary d = Dictionary::fromString("scheme: linaer\nalpha: 1.5\n", "f");
-    const std::string m = messageOf([&] { d.getChoice("scheme", {"linear", "upwind"}); });
+    const std::string m = errorOf([&] { d.getChoice("scheme", {"linear", "upwind"}); });
     EXPECT_NE(m.find("did you mean 'linear'"), std::string::npos) << m;
     EXPECT_NE(m.find("linear, upwind"), std::string::npos) << m;
     EXPECT_THROW(d.getInRange("alpha", 0.0, 1.0), InputError);
@@ -70,7 +65,7 @@ TEST(Dictionary, ChoicesAndRanges) {
 }
 
 TEST(Dictionary, SyntaxErrorNamesLine) {
-    const std::string m = messageOf([] { Dictionary::fromString("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); });
+    const std::string m = errorOf([] { Dictionary::fromString("a: 1\nb: [1, 2\nc: 3\n", "bad.yaml"); });
     EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
     EXPECT_NE(m.find("YAML syntax error"), std::string::npos) << m;
 }
@@ -79,7 +74,7 @@ TEST(Dictionary, DictListEntriesHaveIndexedPaths) {
     const Dictionary d = Dictionary::fromString("jets:\n  - name: jet1\n    theta: 90\n  - name: jet2\n", "m");
     const auto jets = d.dictList("jets");
     ASSERT_EQ(jets.size(), 2u);
-    const std::string m = messageOf([&] { jets[1].get<double>("theta"); });
+    const std::string m = errorOf([&] { jets[1].get<double>("theta"); });
     EXPECT_NE(m.find("jets[1].theta"), std::string::npos) << m;
 }
 
@@ -87,7 +82,7 @@ TEST(Dictionary, WholeNumberWithALowerBound) {
     const Dictionary d = Dictionary::fromString("episodes: 0\nenvironments: 3\n", "agentProperties");
     EXPECT_EQ(d.getAtLeastOr<int>("environments", 1, 1), 3);
     EXPECT_EQ(d.getAtLeastOr<long>("missing", 7L, 1L), 7L);
-    const std::string m = messageOf([&] { d.getAtLeastOr<long>("episodes", 200L, 1L); });
+    const std::string m = errorOf([&] { d.getAtLeastOr<long>("episodes", 200L, 1L); });
     EXPECT_NE(m.find("agentProperties:1"), std::string::npos) << m;
     EXPECT_NE(m.find("at least 1, not 0"), std::string::npos) << m;
 }

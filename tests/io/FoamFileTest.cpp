@@ -1,6 +1,8 @@
 // OpenFOAM ASCII format: tokenizer, dictionary parser, typed readers, error messages and the writer.
 #include <gtest/gtest.h>
 
+#include "../ErrorMessage.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -13,28 +15,10 @@
 #include "io/FoamWriter.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::errorOf;
 using namespace dfdrl::foam;
 
 namespace {
-
-/// The message of the InputError thrown by f, or "" if none was thrown.
-std::string inputErrorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-std::string ioErrorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const IOError& e) {
-        return e.what();
-    }
-    return "";
-}
 
 bool contains(const std::string& s, const std::string& part) {
     return s.find(part) != std::string::npos;
@@ -195,14 +179,14 @@ TEST(FoamTokenizer, DirectivesAreTokens) {
 
 TEST(FoamTokenizer, MalformedTokensNameFileAndLine) {
     EXPECT_TRUE(
-        contains(inputErrorOf([] { tokenize("a\nb 1.2.3", "f.txt"); }), "f.txt:2: bad number '1.2.3'"));
-    EXPECT_TRUE(contains(inputErrorOf([] { tokenize("\n\n4abc", "f.txt"); }), "f.txt:3: bad number '4abc'"));
+        contains(errorOf([] { tokenize("a\nb 1.2.3", "f.txt"); }), "f.txt:2: bad number '1.2.3'"));
+    EXPECT_TRUE(contains(errorOf([] { tokenize("\n\n4abc", "f.txt"); }), "f.txt:3: bad number '4abc'"));
     EXPECT_TRUE(
-        contains(inputErrorOf([] { tokenize("a\n\"open\n\n", "f.txt"); }), "f.txt:2: unterminated string"));
+        contains(errorOf([] { tokenize("a\n\"open\n\n", "f.txt"); }), "f.txt:2: unterminated string"));
     EXPECT_TRUE(
-        contains(inputErrorOf([] { tokenize("a /* open\n\n", "f.txt"); }), "f.txt:1: unterminated /*"));
-    EXPECT_TRUE(contains(inputErrorOf([] { tokenize("\ndiv(phi,U", "f.txt"); }), "f.txt:2: unbalanced '('"));
-    EXPECT_TRUE(contains(inputErrorOf([] { tokenize("code #{ x #}", "f.txt"); }), "f.txt:1: verbatim"));
+        contains(errorOf([] { tokenize("a /* open\n\n", "f.txt"); }), "f.txt:1: unterminated /*"));
+    EXPECT_TRUE(contains(errorOf([] { tokenize("\ndiv(phi,U", "f.txt"); }), "f.txt:2: unbalanced '('"));
+    EXPECT_TRUE(contains(errorOf([] { tokenize("code #{ x #}", "f.txt"); }), "f.txt:1: verbatim"));
 }
 
 // ===================================================================================== dictionaries
@@ -248,11 +232,11 @@ TEST(FoamDict, LocationsGiveFileLineAndKeyPath) {
     EXPECT_EQ(inlet.location().str(), "case/0/U:21:boundaryField.inlet");
     // a missing key: the dictionary's position
     EXPECT_EQ(inlet.location("gradient").str(), "case/0/U:21:boundaryField.inlet.gradient");
-    const std::string m = inputErrorOf([&] { inlet.scalar("gradient"); });
+    const std::string m = errorOf([&] { inlet.scalar("gradient"); });
     EXPECT_TRUE(contains(m, "case/0/U:21:boundaryField.inlet.gradient: required entry 'gradient' is missing"))
         << m;
     // a wrong type: the value's line
-    const std::string w = inputErrorOf([&] { inlet.scalar("type"); });
+    const std::string w = errorOf([&] { inlet.scalar("type"); });
     EXPECT_TRUE(
         contains(w, "case/0/U:22:boundaryField.inlet.type: expected a number, found word 'fixedValue'"))
         << w;
@@ -279,17 +263,17 @@ TEST(FoamDict, TypedValues) {
     )",
                                "d");
     EXPECT_EQ(d.label("n"), 42);
-    EXPECT_TRUE(contains(inputErrorOf([&] { d.label("big"); }), "out of the range of a label"));
-    EXPECT_TRUE(contains(inputErrorOf([&] { d.label("x"); }), "expected an integer, found number '-1.5e-3'"));
+    EXPECT_TRUE(contains(errorOf([&] { d.label("big"); }), "out of the range of a label"));
+    EXPECT_TRUE(contains(errorOf([&] { d.label("x"); }), "expected an integer, found number '-1.5e-3'"));
     EXPECT_EQ(d.scalar("x"), -1.5e-3);
     EXPECT_EQ(d.scalar("n"), 42.0);
     EXPECT_EQ(d.text("name"), "quoted name");
-    EXPECT_TRUE(contains(inputErrorOf([&] { d.word("name"); }), "expected a word, found string"));
+    EXPECT_TRUE(contains(errorOf([&] { d.word("name"); }), "expected a word, found string"));
     EXPECT_EQ(d.word("w"), "linear");
     EXPECT_EQ(d.text("w"), "linear");
     EXPECT_TRUE(d.boolean("on"));
     EXPECT_FALSE(d.boolean("off"));
-    EXPECT_TRUE(contains(inputErrorOf([&] { d.boolean("w"); }), "'linear' is not a switch"));
+    EXPECT_TRUE(contains(errorOf([&] { d.boolean("w"); }), "'linear' is not a switch"));
     EXPECT_EQ(d.vector("v"), Vector(1, 2.5, -3));
     EXPECT_EQ(d.scalarList("list"), (std::vector<Scalar>{1, 2, 3, 4, 5}));
     EXPECT_EQ(d.labelList("labels"), (std::vector<Label>{7, 7, 7}));
@@ -306,7 +290,7 @@ TEST(FoamDict, TypedValues) {
     EXPECT_EQ(d.wordOr("missing", "dflt"), "dflt");
     // trailing tokens are an error
     EXPECT_TRUE(
-        contains(inputErrorOf([&] { d.word("scheme"); }), "unexpected word 'linear' after the value"));
+        contains(errorOf([&] { d.word("scheme"); }), "unexpected word 'linear' after the value"));
 }
 
 TEST(FoamDict, FieldValues) {
@@ -338,30 +322,30 @@ TEST(FoamDict, FieldValues) {
     EXPECT_EQ(d.vectorField("v", 2), std::vector<Vector>(2, Vector(1, 2, 3)));
     EXPECT_EQ(d.vectorField("nv", 2)[1], Vector(4, 5, 6));
 
-    const std::string size = inputErrorOf([&] { d.scalarField("long", 5); });
+    const std::string size = errorOf([&] { d.scalarField("long", 5); });
     EXPECT_TRUE(contains(size, "case/0/p:4:long: the field has 4 values, but 5 are expected")) << size;
-    const std::string type = inputErrorOf([&] { d.scalarField("wrong", 2); });
+    const std::string type = errorOf([&] { d.scalarField("wrong", 2); });
     EXPECT_TRUE(contains(type, "expected List<scalar> after 'nonuniform', found 'List<vector>'")) << type;
-    const std::string bare = inputErrorOf([&] { d.scalarField("bare", 2); });
+    const std::string bare = errorOf([&] { d.scalarField("bare", 2); });
     EXPECT_TRUE(contains(bare, "case/0/p:18:bare: expected 'uniform' or 'nonuniform', found number '1.0'"))
         << bare;
 }
 
 TEST(FoamDict, ListSizeMismatchNamesTheLine) {
     const Dict d = Dict::parse("a 1;\nlist 3\n(\n1\n2\n);\n", "f");
-    const std::string m = inputErrorOf([&] { d.scalarList("list"); });
+    const std::string m = errorOf([&] { d.scalarList("list"); });
     EXPECT_TRUE(contains(m, "f:2:list: the list size is given as 3, but the list has 2 entries")) << m;
 }
 
 TEST(FoamDict, BadNumberInAFieldNamesTheLine) {
-    const std::string m = inputErrorOf(
+    const std::string m = errorOf(
         [] { Dict::parse("internalField nonuniform List<scalar> 3\n(\n1\n2.5.1\n3\n);\n", "case/0/p"); });
     EXPECT_TRUE(contains(m, "case/0/p:4: bad number '2.5.1'")) << m;
 }
 
 TEST(FoamDict, MalformedDictionariesNameFileAndLine) {
     const auto err = [](const std::string& text) {
-        return inputErrorOf([&] { Dict::parse(text, "sys/d"); });
+        return errorOf([&] { Dict::parse(text, "sys/d"); });
     };
     // unclosed brace: the line of the '{' that is not closed
     EXPECT_TRUE(contains(err("a 1;\nouter\n{\n    inner { b 2; }\n    c 3;\n"),
@@ -381,13 +365,13 @@ TEST(FoamDict, MalformedDictionariesNameFileAndLine) {
 }
 
 TEST(FoamDict, RejectsBinaryFormat) {
-    const std::string m = inputErrorOf([] {
+    const std::string m = errorOf([] {
         Dict::parse("FoamFile\n{\n    version 2.0;\n    format binary;\n    class volScalarField;\n}\n",
                     "0/p");
     });
     EXPECT_TRUE(contains(m, "0/p:4:FoamFile.format: binary files are not supported")) << m;
     EXPECT_TRUE(contains(m, "foamFormatConvert")) << m;
-    EXPECT_TRUE(contains(inputErrorOf([] { Dict::parse("FoamFile { format xml; }", "0/p"); }),
+    EXPECT_TRUE(contains(errorOf([] { Dict::parse("FoamFile { format xml; }", "0/p"); }),
                          "unknown format 'xml'"));
 }
 
@@ -409,12 +393,12 @@ boundaryField
     const Dict inlet = U.subDict("boundaryField").subDict("inlet");
     EXPECT_EQ(inlet.word("type"), "fixedValue");
     EXPECT_FALSE(inlet.has("value")); // the boundary condition looks for `value`, finds none ...
-    const std::string m = inputErrorOf([&] { U.checkAllRead(); });
+    const std::string m = errorOf([&] { U.checkAllRead(); });
     // ... and the unread `valeu` is reported where it is, with a suggestion
     EXPECT_TRUE(contains(m, "case/0/U:8:boundaryField.inlet.valeu: unknown entry 'valeu'")) << m;
     EXPECT_TRUE(contains(m, "did you mean 'value'?")) << m;
     // the message for a missing key also points to the likely typo
-    const std::string missing = inputErrorOf([&] { inlet.vectorField("value", 3); });
+    const std::string missing = errorOf([&] { inlet.vectorField("value", 3); });
     EXPECT_TRUE(contains(missing, "(there is 'valeu': a typo?)")) << missing;
     inlet.ignore("valeu");
     EXPECT_NO_THROW(U.checkAllRead());
@@ -427,7 +411,7 @@ TEST(FoamDict, CheckAllReadAndPatterns) {
     EXPECT_EQ(d.subDict("c").word("type"), "slip");
     EXPECT_NO_THROW(d.checkAllRead()); // unmatched patterns are defaults, not typos
     EXPECT_EQ(d.subDict("a").word("type"), "fixedValue");
-    const std::string m = inputErrorOf([&] { d.checkAllRead(); }); // but inside a matched one they are
+    const std::string m = errorOf([&] { d.checkAllRead(); }); // but inside a matched one they are
     EXPECT_TRUE(contains(m, "0/p:2:(a|b).valeu: unknown entry 'valeu'")) << m;
 }
 
@@ -435,7 +419,7 @@ TEST(FoamDict, CheckAllReadReportsUnreadSubDictionariesAndCounts) {
     const Dict d = Dict::parse("a 1;\nsub { x 1; y 2; }\nother { z 3; }\nb 2;\n", "f");
     d.label("a");
     d.subDict("sub").label("x");
-    const std::string m = inputErrorOf([&] { d.checkAllRead(); });
+    const std::string m = errorOf([&] { d.checkAllRead(); });
     EXPECT_TRUE(contains(m, "f:2:sub.y: unknown entry 'y'")) << m;
     EXPECT_TRUE(contains(m, "2 more unused: other, b")) << m;
 }
@@ -455,17 +439,17 @@ TEST(FoamDict, IncludesRelativeToTheFile) {
     EXPECT_EQ(d.location("pressure").line, 4);
 
     const auto missing = tmp.write("case/0/p", "a 1;\n#include \"nowhere\"\n");
-    EXPECT_TRUE(contains(inputErrorOf([&] { Dict::readFile(missing); }), "0/p:2: #include: file"));
+    EXPECT_TRUE(contains(errorOf([&] { Dict::readFile(missing); }), "0/p:2: #include: file"));
     const auto cycle = tmp.write("case/0/cycle", "#include \"cycle\"\n");
-    EXPECT_TRUE(contains(inputErrorOf([&] { Dict::readFile(cycle); }), "an #include cycle?"));
+    EXPECT_TRUE(contains(errorOf([&] { Dict::readFile(cycle); }), "an #include cycle?"));
 }
 
 TEST(FoamDict, MissingAndCompressedFiles) {
     const TempDir tmp("gz");
-    const std::string none = ioErrorOf([&] { Dict::readFile(tmp.dir() / "nothing"); });
+    const std::string none = errorOf<IOError>([&] { Dict::readFile(tmp.dir() / "nothing"); });
     EXPECT_TRUE(contains(none, "nothing: no such file")) << none;
     tmp.write("points.gz", "not really gzip");
-    const std::string gz = ioErrorOf([&] { readListFile(tmp.dir() / "points"); });
+    const std::string gz = errorOf<IOError>([&] { readListFile(tmp.dir() / "points"); });
     EXPECT_TRUE(contains(gz, "points.gz exists: compressed files are not supported")) << gz;
     EXPECT_TRUE(contains(gz, "gunzip")) << gz;
 }
@@ -505,11 +489,11 @@ TEST(FoamDict, ListFilesAndDictLists) {
 
     const auto bad = tmp.write("badFaces", "2\n(\n4(0 1 2 3)\n3(1 2 9)\n)\n");
     ListFile bf = readListFile(bad);
-    const std::string m = inputErrorOf([&] { bf.body.readLabelListList({0, 8, "vertex"}, 3); });
+    const std::string m = errorOf([&] { bf.body.readLabelListList({0, 8, "vertex"}, 3); });
     EXPECT_TRUE(contains(m, "badFaces:4: entry 1: vertex 9 is outside the valid range [0, 8]")) << m;
     const auto small = tmp.write("smallFaces", "2\n(\n4(0 1 2 3)\n2(1 2)\n)\n");
     ListFile sf = readListFile(small);
-    const std::string s = inputErrorOf([&] { sf.body.readLabelListList({0, 8, "vertex"}, 3); });
+    const std::string s = errorOf([&] { sf.body.readLabelListList({0, 8, "vertex"}, 3); });
     EXPECT_TRUE(contains(s, "smallFaces:4: entry 1 has 2 values; at least 3 are needed")) << s;
 }
 
@@ -531,7 +515,6 @@ TEST(FoamDict, ParsesABlockMeshDict) {
     EXPECT_EQ(boundary.subDict("walls").word("type"), "wall");
     EXPECT_EQ(boundary.subDict("sides").location("faces").str(), d.file() + ":67:boundary.sides.faces");
 }
-
 
 // ===================================================================================== writer
 

@@ -4,6 +4,8 @@
 // reader (VTK's vtkOpenFOAMReader, through python3-vtk9 when it is installed).
 #include <gtest/gtest.h>
 
+#include "../ErrorMessage.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -19,6 +21,7 @@
 #include "mesh/PolyMeshIO.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::errorOf;
 
 namespace {
 
@@ -204,15 +207,6 @@ int lineOf(const std::filesystem::path& f, const std::string& text) {
         if (l.rfind(text, 0) == 0)
             return n;
     return -1;
-}
-
-template <class E> std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const E& e) {
-        return e.what();
-    }
-    return "";
 }
 
 bool contains(const std::string& s, const std::string& part) {

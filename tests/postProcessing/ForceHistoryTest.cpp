@@ -2,6 +2,8 @@
 // the merge of restarted runs, and errors that name file:line.
 #include <gtest/gtest.h>
 
+#include "../ErrorMessage.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +11,7 @@
 #include "postProcessing/ForceHistory.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::errorOf;
 namespace fs = std::filesystem;
 
 namespace {
@@ -41,15 +44,6 @@ std::string rows(double t0, double dt, int n, double cdOffset) {
     return s;
 }
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
 } // namespace
 
 TEST(ForceHistory, ReadsColumnsByNameAndHeaderMetadata) {
@@ -74,39 +68,39 @@ TEST(ForceHistory, ReadsColumnsByNameAndHeaderMetadata) {
     const ForceHistory w = h.window(0.005, 0.02);
     EXPECT_EQ(w.time(), (std::vector<double>{0.01, 0.02}));
     EXPECT_EQ(w.column("Cd"), (std::vector<double>{3.2, 3.3}));
-    EXPECT_NE(errorOf([&] { h.window(1.0, 2.0); }).find("no samples in the window [1, 2]"), std::string::npos);
+    EXPECT_NE(errorOf<Error>([&] { h.window(1.0, 2.0); }).find("no samples in the window [1, 2]"), std::string::npos);
 }
 
 TEST(ForceHistory, MissingColumnNamesFileAndHeaderLine) {
     const fs::path dir = freshDir("missing");
     const fs::path file = writeText(dir / "coefficient.dat", header + "# Time\tCd\n0\t3.1\n0.1\t3.2\n");
     const ForceHistory h = ForceHistory::readFile(file);
-    const std::string message = errorOf([&] { h.column("Cl"); });
+    const std::string message = errorOf<Error>([&] { h.column("Cl"); });
     EXPECT_NE(message.find(file.string() + ":5: no column 'Cl' (columns: Time Cd)"), std::string::npos) << message;
     EXPECT_THROW(h.requireColumns({"Cd", "Cl"}), InputError);
     EXPECT_NO_THROW(h.requireColumns({"Cd"}));
 
     const fs::path noTime = writeText(dir / "noTime.dat", "# t\tCd\n0\t3.1\n");
-    EXPECT_NE(errorOf([&] { ForceHistory::readFile(noTime); }).find("noTime.dat:1: the header names no 'Time' column"),
+    EXPECT_NE(errorOf<Error>([&] { ForceHistory::readFile(noTime); }).find("noTime.dat:1: the header names no 'Time' column"),
               std::string::npos);
 }
 
 TEST(ForceHistory, MalformedRowsNameFileAndLine) {
     const fs::path dir = freshDir("malformed");
     const fs::path notNumber = writeText(dir / "a.dat", "# Time\tCd\tCl\n0\t3.1\t0\n0.1\tabc\t0\n");
-    std::string m = errorOf([&] { ForceHistory::readFile(notNumber); });
+    std::string m = errorOf<Error>([&] { ForceHistory::readFile(notNumber); });
     EXPECT_NE(m.find("a.dat:3: 'abc' (column Cd) is not a number"), std::string::npos) << m;
 
     const fs::path shortRow = writeText(dir / "b.dat", "# Time\tCd\tCl\n0\t3.1\t0\n0.1\t3.2\n0.2\t3.3\t0\n");
-    m = errorOf([&] { ForceHistory::readFile(shortRow); });
+    m = errorOf<Error>([&] { ForceHistory::readFile(shortRow); });
     EXPECT_NE(m.find("b.dat:3: the row has 2 values but the header (line 1) names 3 columns"), std::string::npos) << m;
 
     const fs::path backwards = writeText(dir / "c.dat", "# Time\tCd\tCl\n0.1\t3.1\t0\n0.1\t3.2\t0\n");
-    m = errorOf([&] { ForceHistory::readFile(backwards); });
+    m = errorOf<Error>([&] { ForceHistory::readFile(backwards); });
     EXPECT_NE(m.find("c.dat:3: time 0.1 does not follow"), std::string::npos) << m;
 
     const fs::path noHeader = writeText(dir / "d.dat", "0\t3.1\t0\n");
-    m = errorOf([&] { ForceHistory::readFile(noHeader); });
+    m = errorOf<Error>([&] { ForceHistory::readFile(noHeader); });
     EXPECT_NE(m.find("d.dat:1: data before a header line"), std::string::npos) << m;
 
     EXPECT_THROW(ForceHistory::readFile(dir / "absent.dat"), IOError);
@@ -154,12 +148,12 @@ TEST(ForceHistory, RestartWithAnAddedColumnKeepsTheCommonOnes) {
     EXPECT_EQ(h.time(), (std::vector<double>{0.0, 0.1, 0.2}));
     EXPECT_EQ(h.column("Cd"), (std::vector<double>{3.0, 4.0, 4.0}));
     EXPECT_EQ(h.columnNames(), (std::vector<std::string>{"Cd", "Cl"}));
-    const std::string m = errorOf([&] { h.column("Qstar"); });
+    const std::string m = errorOf<Error>([&] { h.column("Qstar"); });
     EXPECT_NE(m.find(first.string() + ":1: no column 'Qstar'"), std::string::npos) << m;
 }
 
 TEST(ForceHistory, NoHistoryNamesTheExpectedFile) {
     const fs::path dir = freshDir("none");
-    const std::string m = errorOf([&] { ForceHistory::readFunctionObject(dir, "forces"); });
+    const std::string m = errorOf<Error>([&] { ForceHistory::readFunctionObject(dir, "forces"); });
     EXPECT_NE(m.find((dir / "postProcessing/forces/0/coefficient.dat").string()), std::string::npos) << m;
 }

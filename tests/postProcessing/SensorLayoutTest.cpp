@@ -4,6 +4,8 @@
 // every bad input named by file, line and key, and the `sensors` function object's output.
 #include <gtest/gtest.h>
 
+#include "../ErrorMessage.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "postProcessing/SensorLayout.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::errorOf;
 using dfdrl::test::coarseCylinderMesh;
 using dfdrl::test::sampledField;
 namespace fs = std::filesystem;
@@ -49,16 +52,6 @@ SensorLayout layoutFromText(const std::string& text) {
     SensorLayout layout = SensorLayout::read(d);
     d.checkAllRead();
     return layout;
-}
-
-/// The message of the InputError that f throws.
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError)";
 }
 
 void expectSurfaceSensorAt(const Sensor& s, double theta) {
