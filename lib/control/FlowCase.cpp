@@ -84,8 +84,6 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
         flow_->phi() = readFaceFlux(*mesh_, timeDir / "phi");
         if (std::filesystem::exists(timeDir / "convectionU_0"))
             flow_->setOldConvection(readCellField(timeDir / "convectionU_0", *mesh_, 3));
-        if (std::filesystem::exists(timeDir / "pCorrection_0"))
-            flow_->setOldPressureCorrection(readCellField(timeDir / "pCorrection_0", *mesh_, 1).col(0));
     } else {
         flow_->initialiseFluxes();
     }
@@ -147,8 +145,6 @@ void FlowCase::writeTime() const {
     writeVolField(flow_->p(), partial / "p", name);
     writeFaceFlux(*mesh_, flow_->phi(), partial / "phi", name);
     writeCellField(*mesh_, "convectionU_0", flow_->oldConvection(), convectionDims, partial / "convectionU_0", name);
-    writeCellField(*mesh_, "pCorrection_0", flow_->oldPressureCorrection(), {0, 2, -2, 0, 0, 0, 0},
-                   partial / "pCorrection_0", name);
     // The folder appears complete or not at all.
     std::filesystem::remove_all(final);
     std::filesystem::rename(partial, final);

@@ -19,7 +19,7 @@ double IncompressibleFlow::nonOrthFlux(Label f, const CellGradients& grad, int c
 IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolField p,
                                        const IncompressibleFlowSettings& settings)
     : mesh_(mesh), geo_(mesh), settings_(settings), U_(std::move(U)), p_(std::move(p)),
-      dp_("dp", mesh, 1, p_.dimensions()), phi_(Eigen::VectorXd::Zero(mesh.nFaces())) {
+      dp_("dp", mesh, 1, p_.dimensions()), phi_(Eigen::VectorXd::Zero(mesh.nFaces())), reconstruction_(geo_) {
     if (U_.nComponents() != 3 || p_.nComponents() != 1)
         throw Error("IncompressibleFlow: U must be a vector field and p a scalar field");
     if (settings_.convection != "linear" && settings_.convection != "linearUpwind")
@@ -72,6 +72,7 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     divStar_.setZero(n);
     rhsP_.setZero(n);
     gradDp_.setZero(n, 3);
+    faceCorrection_.setZero(mesh.nFaces());
 
     buildMatrices();
     setTime(time_, timeIndex_);
@@ -342,17 +343,16 @@ void IncompressibleFlow::solvePressureCorrection() {
     const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
     const auto& k = geo_.nonOrthCorrection();
-    const bool nonOrth = !geo_.isOrthogonal();
-    const int nCorr = nonOrth ? settings_.nNonOrthogonalCorrectors : 0;
+    const int nCorr = geo_.isOrthogonal() ? 0 : settings_.nNonOrthogonalCorrectors;
 
-    // Deferred correction of the non-orthogonal part:  A δp = −∇·φ*/Δt + Σ_f k_f·(∇δp)_f.
-    // The first solve takes ∇δp of the previous step (gradDp_, left by correct()): δp changes
-    // little from one step to the next, so one solve is close; each corrector re-solves with the
-    // latest δp.
-    auto assembleRhs = [&] {
+    // A δp = −∇·φ*/Δt, the compact part first; then each corrector adds Σ_f k_f·(∇δp)_f of the
+    // latest δp (deferred correction of the non-orthogonal part).
+    rhsP_ = -divStar_ / dt;
+    pressureSolver_->solve(rhsP_, dp_.cells());
+    correctedNonOrth_ = nCorr > 0;
+    for (int corr = 0; corr < nCorr; ++corr) {
+        gradientDp_->evaluate(dp_, gradDp_);
         rhsP_ = -divStar_ / dt;
-        if (!nonOrth)
-            return;
         for (Label f = 0; f < nI; ++f) {
             const double kg = nonOrthFlux(f, gradDp_, 0);
             rhsP_[own[f]] += kg;
@@ -362,12 +362,6 @@ void IncompressibleFlow::solvePressureCorrection() {
             if (pressureFixedPatch_[b.patch])
                 for (int c : components_)
                     rhsP_[own[b.face]] += k[b.face][c] * gradDp_(own[b.face], c);
-    };
-    assembleRhs();
-    pressureSolver_->solve(rhsP_, dp_.cells());
-    for (int corr = 0; corr < nCorr; ++corr) {
-        gradientDp_->evaluate(dp_, gradDp_);
-        assembleRhs();
         pressureSolver_->solve(rhsP_, dp_.cells());
     }
 }
@@ -382,15 +376,16 @@ void IncompressibleFlow::correct(bool updatePressure) {
     const auto& k = geo_.nonOrthCorrection();
     const Eigen::MatrixXd& dp = dp_.cells();
     const Eigen::MatrixXd& dpb = dp_.boundary();
-    const bool nonOrth = !geo_.isOrthogonal();
+    const bool nonOrth = correctedNonOrth_; // with exactly the k_f·∇δp of the last solve
 
-    gradientDp_->evaluate(dp_, gradDp_); // and δp's boundary values
-    // The new fluxes, and per cell Σ|φ| and Σφ for checkDivergence() in the same pass.
+    dp_.evaluateBoundary();
+    // G_f, the new fluxes, and per cell Σ|φ| and Σφ for checkDivergence() in the same pass.
     sumAbsPhi_.setZero(mesh_.nCells());
     netPhi_.setZero(mesh_.nCells());
     for (Label f = 0; f < nI; ++f) {
         const Label P = own[f], N = nei[f];
         const double G = a[f] * (dp(N, 0) - dp(P, 0)) + (nonOrth ? nonOrthFlux(f, gradDp_, 0) : 0.0);
+        faceCorrection_[f] = G;
         phi_[f] = phiStar_[f] - dt * G;
         const double absPhi = std::abs(phi_[f]);
         sumAbsPhi_[P] += absPhi;
@@ -400,19 +395,21 @@ void IncompressibleFlow::correct(bool updatePressure) {
     }
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
-        phi_[f] = phiStar_[f];
+        double G = 0.0; // the velocity is prescribed: the flux is final
         if (pressureFixedPatch_[b.patch]) {
-            double G = a[f] * (dpb(f - nI, 0) - dp(P, 0));
+            G = a[f] * (dpb(f - nI, 0) - dp(P, 0));
             if (nonOrth)
                 for (int c : components_)
                     G += k[f][c] * gradDp_(P, c);
-            phi_[f] -= dt * G;
         }
+        faceCorrection_[f] = G;
+        phi_[f] = phiStar_[f] - dt * G;
         sumAbsPhi_[P] += std::abs(phi_[f]);
         netPhi_[P] += phi_[f];
     }
+    reconstruction_.reconstruct(faceCorrection_, cellCorrection_);
     for (int c : components_)
-        U_.cells().col(c) = Ustar_.col(c) - dt * gradDp_.col(c);
+        U_.cells().col(c) = Ustar_.col(c) - dt * cellCorrection_.col(c);
     evaluateVelocityBoundary();
 
     if (updatePressure) {
@@ -497,19 +494,11 @@ void IncompressibleFlow::initialiseFluxes() {
     time_ = t0;
     p_.cells() = pSave;
     evaluatePressureBoundary(); // its boundary values and gradP_, zeroed for the projection
-    setOldPressureCorrection(Eigen::VectorXd::Zero(mesh_.nCells())); // the projection's δp is no guess for step 1
-}
-
-void IncompressibleFlow::setOldPressureCorrection(const Eigen::VectorXd& dp) {
-    if (dp.size() != mesh_.nCells())
-        throw Error("setOldPressureCorrection: wrong size");
-    dp_.cells().col(0) = dp;
-    gradientDp_->evaluate(dp_, gradDp_);
 }
 
 FlowState IncompressibleFlow::saveState() const {
-    return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), dp_.cells(), dp_.boundary(),
-                     phi_, convOld_, haveOld_, gradU_, gradP_, gradDp_, time_, timeIndex_};
+    return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), phi_, convOld_, haveOld_, gradU_, gradP_,
+                     time_,      timeIndex_};
 }
 
 void IncompressibleFlow::restoreState(const FlowState& s) {
@@ -519,14 +508,11 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
     U_.boundary() = s.Uboundary;
     p_.cells() = s.pCells;
     p_.boundary() = s.pBoundary;
-    dp_.cells() = s.dpCells;
-    dp_.boundary() = s.dpBoundary;
     phi_ = s.phi;
     convOld_ = s.convOld;
     haveOld_ = s.haveOld;
     gradU_ = s.gradU;
     gradP_ = s.gradP;
-    gradDp_ = s.gradDp;
     time_ = s.time;
     timeIndex_ = s.timeIndex;
 }

@@ -6,12 +6,17 @@
 //   predict  (u* − uⁿ)/Δt + [3/2 C(uⁿ) − 1/2 C(uⁿ⁻¹)] = −∇pⁿ⁻½ + ν/2 ∇²(u* + uⁿ)
 //            (Adams–Bashforth convection, Crank–Nicolson diffusion)
 //   project  face fluxes φ* of u* with Rhie–Chow pressure smoothing, then
-//            ∇·(Δt ∇δp) = ∇·φ*,   φⁿ⁺¹ = φ* − Δt (∇δp)_f·S,   uⁿ⁺¹ = u* − Δt ∇δp
+//            ∇·(Δt ∇δp) = ∇·φ*,   φⁿ⁺¹ = φ* − Δt G_f,   G_f = (∇δp)_f·S,
+//            uⁿ⁺¹ = u* − Δt R(G)   (R: the cell vector of the face values, FluxReconstruction)
 //   correct  pⁿ⁺½ = pⁿ⁻½ + δp
 // On a fixed mesh and Δt both matrices — V/Δt + ν/2 (−∇²) for the velocity components and
 // −∇² for δp — are constant: they are factorised once and back-substituted every step.
-// Non-orthogonal parts of the Laplacians are explicit corrections (see FvGeometry).  The boundary
-// values of U, p and δp are evaluated together with their cell gradients
+// Non-orthogonal parts of the Laplacians are explicit corrections (see FvGeometry).  For δp the
+// first solve takes the compact part only — the non-orthogonal part of the pressure enters the
+// fluxes through pⁿ⁻½ in the Rhie–Chow term, lagged by one step as in OpenFOAM's PISO without
+// non-orthogonal correctors — and each corrector re-solves with k_f·∇δp of the previous solve.
+// Either way φⁿ⁺¹ is divergence-free to round-off, and the cell correction R(G) matches it.
+// The boundary values of U, p and δp are evaluated together with their cell gradients
 // (BoundaryConsistentGradient), so zero-gradient faces off their cells' normals (prisms) stay
 // second order.
 #include <memory>
@@ -19,6 +24,7 @@
 
 #include "core/Timer.hpp"
 #include "fields/VolField.hpp"
+#include "finiteVolume/FluxReconstruction.hpp"
 #include "finiteVolume/FvGeometry.hpp"
 #include "finiteVolume/Gradient.hpp"
 #include "linalg/LinearSolver.hpp"
@@ -30,7 +36,7 @@ struct IncompressibleFlowSettings {
     double deltaT = 5e-4;
     std::string convection = "linear"; // linear | linearUpwind
     GradientScheme gradient = GradientScheme::leastSquares;
-    int nNonOrthogonalCorrectors = 1;  // extra pressure solves for the non-orthogonal correction
+    int nNonOrthogonalCorrectors = 0;  // extra pressure solves for the non-orthogonal correction
     LinearSolverSettings pressureSolver;
     LinearSolverSettings velocitySolver;
     double maxCourant = 5.0;           // a larger Courant number stops the run as diverged
@@ -48,11 +54,11 @@ struct StepReport {
 /// Everything that carries over from one step to the next: restoring it continues the run bit
 /// for bit (the RL environment resets every episode to one stored state this way).
 struct FlowState {
-    Eigen::MatrixXd Ucells, Uboundary, pCells, pBoundary, dpCells, dpBoundary;
+    Eigen::MatrixXd Ucells, Uboundary, pCells, pBoundary;
     Eigen::VectorXd phi;
     Eigen::MatrixXd convOld;
     bool haveOld = false;
-    CellGradients gradU, gradP, gradDp;
+    CellGradients gradU, gradP;
     double time = 0.0;
     long timeIndex = 0;
 };
@@ -88,10 +94,6 @@ public:
     const Eigen::MatrixXd& oldConvection() const { return convOld_; }
     bool hasOldConvection() const { return haveOld_; }
     void setOldConvection(const Eigen::MatrixXd& convOld);
-    /// The last step's pressure correction δp, whose gradient starts the next step's
-    /// non-orthogonal correction; written with each time for bit-exact restarts.
-    Eigen::VectorXd oldPressureCorrection() const { return dp_.cells().col(0); }
-    void setOldPressureCorrection(const Eigen::VectorXd& dp);
 
     /// Sets φ from the current U (interpolated, boundary values on the boundary) and removes its
     /// divergence with one projection; call after setting an initial U.
@@ -145,12 +147,17 @@ private:
 
     // Gradients consistent with the boundary values (finiteVolume/Gradient.hpp), one per field.
     std::unique_ptr<BoundaryConsistentGradient> gradientU_, gradientP_, gradientDp_;
+    FluxReconstruction reconstruction_;
     bool keepVelocityGradient_ = false; // gradU_ is kept current with U (non-orthogonal or skewed boundary)
     bool skewedVelocityBoundary_ = false; // some extrapolated face of U is off its owner's normal
 
     // work arrays
     Eigen::MatrixXd conv_, convOld_;
-    CellGradients gradP_, gradU_, gradDp_;
+    CellGradients gradP_, gradU_;
+    CellGradients gradDp_;            // ∇δp of the last corrector's k_f·∇δp (unused without correctors)
+    bool correctedNonOrth_ = false;   // this step's δp solve had a non-orthogonal part
+    Eigen::VectorXd faceCorrection_;  // G_f on every face (0 where the velocity is prescribed)
+    CellGradients cellCorrection_;    // R(G)
     Eigen::MatrixXd rhsU_, Ustar_, UstarB_;
     Eigen::VectorXd phiStar_, divStar_, rhsP_;
     std::vector<Eigen::MatrixXd> groupRhs_, groupSolution_; // per velocity solver: its components' columns

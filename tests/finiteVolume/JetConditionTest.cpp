@@ -377,8 +377,9 @@ std::vector<double> runCylinder(const PolyMesh& mesh, bool jets, double A, int n
         else
             p.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 1));
     }
-    if (jets)
+    if (jets) {
         EXPECT_EQ(setControlSignal(U, "jet", A), 2);
+    }
     IncompressibleFlowSettings settings;
     settings.nu = 1e-3;
     settings.deltaT = 5e-4;
@@ -405,20 +406,17 @@ std::vector<double> runCylinder(const PolyMesh& mesh, bool jets, double A, int n
 
 } // namespace
 
-TEST(JetCondition, ShortRunKeepsContinuityAtTheNoJetLevel) {
+TEST(JetCondition, ShortRunWithJetsStaysDivergenceFree) {
     const PolyMesh mesh = buildCylinderChannelMesh(cylinderChannelPreset("coarse"));
     const std::vector<double> closed = runCylinder(mesh, false, 0.0, 50);
     const std::vector<double> blowing = runCylinder(mesh, true, 0.5, 50);
     for (std::size_t n : {0ul, 1ul, 9ul, 49ul})
         std::printf("step %2zu continuity error: jets closed %.3e, jets at 0.5 m/s %.3e\n", n + 1, closed[n],
                     blowing[n]);
-    // The jets add no continuity error of their own: the largest error of the run (the impulsive
-    // start, the same with and without jets) within 10 % of the closed run's, and it decays just
-    // as far.  Late steps are not compared one by one: there the error sits at the projection's
-    // accuracy (1e-9 .. 1e-8) and depends on the flow, which the jets change.
-    const double closedMax = *std::max_element(closed.begin(), closed.end());
-    const double blowingMax = *std::max_element(blowing.begin(), blowing.end());
-    EXPECT_LT(blowingMax, 1.1 * closedMax);
-    EXPECT_LT(blowing.back(), 1e-4 * closedMax);
-    EXPECT_LT(blowing.back(), 1e-6);
+    // The jets add no continuity error of their own: the projection leaves every step's fluxes
+    // divergence-free to round-off (|Σφ| Δt/V ≈ 1e-16), with the jets blowing as with them closed.
+    for (std::size_t n = 0; n < closed.size(); ++n) {
+        EXPECT_LT(closed[n], 1e-13) << "step " << n + 1;
+        EXPECT_LT(blowing[n], 1e-13) << "step " << n + 1;
+    }
 }
