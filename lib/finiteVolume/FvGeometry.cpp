@@ -31,6 +31,8 @@ FvGeometry::FvGeometry(const PolyMesh& mesh) : mesh_(mesh) {
             weights_[f] = dNei / (dOwn + dNei);
             const double cosAngle = std::min(1.0, dS / (d.norm() * S.norm()));
             maxNonOrthDeg_ = std::max(maxNonOrthDeg_, std::acos(cosAngle) * 180.0 / M_PI);
+            if (nonOrth_[f].norm() > 1e-12 * S.norm())
+                nonOrthFaces_.push_back(f);
         }
     }
     orthogonal_ = maxNonOrthDeg_ < 1e-6;

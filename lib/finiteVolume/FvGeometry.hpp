@@ -29,6 +29,9 @@ public:
     /// k_f on every face; zero vectors on an orthogonal mesh.
     const std::vector<Vector>& nonOrthCorrection() const { return nonOrth_; }
     bool isOrthogonal() const { return orthogonal_; }
+    /// The internal faces whose k_f is not negligible (|k_f| > 1e-12 |S_f|), in order: the explicit
+    /// non-orthogonal corrections loop over these only (on the cylinder meshes, a third of them).
+    const std::vector<Label>& nonOrthogonalFaces() const { return nonOrthFaces_; }
     double maxNonOrthogonality() const { return maxNonOrthDeg_; }
 
     /// Boundary faces that carry fluxes: all but those of empty patches, as (face, patch) pairs.
@@ -55,6 +58,7 @@ private:
     std::vector<double> deltaCoeffs_;
     std::vector<Vector> nonOrth_;
     bool orthogonal_ = true;
+    std::vector<Label> nonOrthFaces_;
     double maxNonOrthDeg_ = 0.0;
     std::vector<BoundaryFace> activeBoundary_;
     int lsWidth_ = 0;

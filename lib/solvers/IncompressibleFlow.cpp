@@ -4,6 +4,7 @@
 
 #include "core/Error.hpp"
 #include "finiteVolume/DiffusionMatrix.hpp"
+#include "finiteVolume/FaceSums.hpp"
 
 namespace dfdrl {
 
@@ -151,10 +152,9 @@ void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
     haveOld_ = true;
 }
 
-template <bool upwind, bool nonOrth>
+template <bool upwind, int NC>
 void IncompressibleFlow::explicitFaceTerms() {
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
     const auto& w = geo_.weights();
     const auto& a = geo_.deltaCoeffs();
@@ -164,39 +164,52 @@ void IncompressibleFlow::explicitFaceTerms() {
     const Eigen::MatrixXd& U = U_.cells();
     const Eigen::MatrixXd& Ub = U_.boundary();
     const double gammaCompact = 0.5 * settings_.nu, gammaNonOrth = settings_.nu;
+    const bool nonOrth = !geo_.isOrthogonal();
     conv_.setZero();
     rhsU_.setZero();
-    // One pass over the faces for both: the convective flux φ_f u_f and the diffusive flux
-    // γc a_f (u_N − u_P) + γn k_f·(∇u)_f of each component.
-    const int nc = static_cast<int>(components_.size());
-    for (Label f = 0; f < nI; ++f) {
-        const Label P = own[f], N = nei[f];
+    // One pass over the faces for both: the convective flux φ_f u_f and the compact diffusive
+    // flux γc a_f (u_N − u_P) of each component; γn k_f·(∇u)_f on the non-orthogonal faces after.
+    int comps[NC];
+    const double* u[NC];
+    std::array<double*, 2 * NC> sums;
+    std::array<double, 2 * NC> fluxSign;
+    for (int i = 0; i < NC; ++i) {
+        comps[i] = components_[i];
+        u[i] = U.col(comps[i]).data();
+        sums[i] = conv_.col(comps[i]).data();
+        sums[NC + i] = rhsU_.col(comps[i]).data();
+        fluxSign[i] = fluxSign[NC + i] = -1.0;
+    }
+    accumulateFaceSums<2 * NC>(mesh_, sums, fluxSign, [&](Label f, Label P, Label N, double* v) {
         const double phiF = phi_[f], wF = w[f], aF = gammaCompact * a[f];
-        // All loads first, then the scatter: the stores cannot alias what is still to be read.
-        double conv[3], diff[3];
-        for (int i = 0; i < nc; ++i) {
-            const int c = components_[i];
-            const double uP = U(P, c), uN = U(N, c);
+        for (int i = 0; i < NC; ++i) {
+            const double uP = u[i][P], uN = u[i][N];
             double uf;
             if constexpr (upwind) { // upwind value extrapolated with the upwind cell's gradient
                 const Label up = phiF >= 0 ? P : N;
-                const Eigen::Map<const Vector> g(gradU_.data() + up * gradU_.cols() + 3 * c);
+                const Eigen::Map<const Vector> g(gradU_.data() + up * gradU_.cols() + 3 * comps[i]);
                 uf = (up == P ? uP : uN) + g.dot(Cf[f] - Cc[up]);
             } else {
                 uf = wF * uP + (1.0 - wF) * uN;
             }
-            conv[i] = phiF * uf;
-            diff[i] = aF * (uN - uP);
-            if constexpr (nonOrth)
-                diff[i] += gammaNonOrth * nonOrthFlux(f, gradU_, c);
+            v[i] = phiF * uf;
+            v[NC + i] = aF * (uN - uP);
         }
-        for (int i = 0; i < nc; ++i) {
-            const int c = components_[i];
-            conv_(P, c) += conv[i];
-            conv_(N, c) -= conv[i];
-            rhsU_(P, c) += diff[i];
-            rhsU_(N, c) -= diff[i];
+    });
+    if (nonOrth) {
+        std::array<double*, NC> rhs;
+        std::array<double, NC> sign;
+        for (int i = 0; i < NC; ++i) {
+            rhs[i] = sums[NC + i];
+            sign[i] = -1.0;
         }
+        accumulateFaceSums<NC>(
+            mesh_, rhs, sign,
+            [&](Label f, Label, Label, double* v) {
+                for (int i = 0; i < NC; ++i)
+                    v[i] = gammaNonOrth * nonOrthFlux(f, gradU_, comps[i]);
+            },
+            &geo_.nonOrthogonalFaces());
     }
     // Boundary faces: convection with the face value; only the prescribed part (w) carries a
     // diffusive flux, with its own non-orthogonal correction  w [a_b (u_ref − u_P) + k_b·∇u_P].
@@ -213,7 +226,7 @@ void IncompressibleFlow::explicitFaceTerms() {
                 if (wc == 0.0)
                     continue;
                 double diff = gammaCompact * a[f] * wc * (bc->refValue()(i, c) - U(P, c));
-                if constexpr (nonOrth) {
+                if (nonOrth) {
                     const Eigen::Map<const Vector> g(gradU_.data() + P * gradU_.cols() + 3 * c);
                     diff += gammaNonOrth * wc * k[f].dot(g);
                 }
@@ -232,15 +245,21 @@ void IncompressibleFlow::predictVelocity() {
     {
         ScopedTimer t(timers_["explicit terms"]);
         // gradU_ holds ∇uⁿ where evaluateVelocityBoundary keeps it; linearUpwind needs it too.
-        const bool nonOrth = !geo_.isOrthogonal(), upwind = settings_.convection == "linearUpwind";
+        const bool upwind = settings_.convection == "linearUpwind";
         if (upwind && !keepVelocityGradient_)
             cellGradient(geo_, U_, settings_.gradient, gradU_);
         // conv_ = C(uⁿ); rhsU_ = ν/2 ∇²uⁿ with the non-orthogonal part of the implicit half lagged
         // to tⁿ (so ν in all)
-        if (upwind)
-            nonOrth ? explicitFaceTerms<true, true>() : explicitFaceTerms<true, false>();
-        else
-            nonOrth ? explicitFaceTerms<false, true>() : explicitFaceTerms<false, false>();
+        switch (components_.size()) {
+        case 1:
+            upwind ? explicitFaceTerms<true, 1>() : explicitFaceTerms<false, 1>();
+            break;
+        case 2:
+            upwind ? explicitFaceTerms<true, 2>() : explicitFaceTerms<false, 2>();
+            break;
+        default:
+            upwind ? explicitFaceTerms<true, 3>() : explicitFaceTerms<false, 3>();
+        }
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
         // gradP_ = ∇pⁿ⁻½, left by correct() (or setTime)
         for (Label P = 0; P < n; ++P)
@@ -341,7 +360,6 @@ void IncompressibleFlow::solvePressureCorrection() {
     const double dt = settings_.deltaT;
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
-    const Label nI = mesh_.nInternalFaces();
     const auto& k = geo_.nonOrthCorrection();
     const int nCorr = geo_.isOrthogonal() ? 0 : settings_.nNonOrthogonalCorrectors;
 
@@ -353,7 +371,7 @@ void IncompressibleFlow::solvePressureCorrection() {
     for (int corr = 0; corr < nCorr; ++corr) {
         gradientDp_->evaluate(dp_, gradDp_);
         rhsP_ = -divStar_ / dt;
-        for (Label f = 0; f < nI; ++f) {
+        for (const Label f : geo_.nonOrthogonalFaces()) {
             const double kg = nonOrthFlux(f, gradDp_, 0);
             rhsP_[own[f]] += kg;
             rhsP_[nei[f]] -= kg;

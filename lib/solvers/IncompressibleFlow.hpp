@@ -128,8 +128,9 @@ private:
     // k_f·(∇φ)_f of one component on an internal face, the face gradient interpolated from the cells.
     inline double nonOrthFlux(Label face, const CellGradients& grad, int component) const;
     // conv_ = C(uⁿ) = Σ_f φ_f u_f and rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
-    // solved component, in one pass over the faces (upwind: linearUpwind; nonOrth: k_f ≠ 0).
-    template <bool upwind, bool nonOrth>
+    // solved component, in one pass over the faces and one over the non-orthogonal ones
+    // (upwind: linearUpwind; NC: the number of solved components).
+    template <bool upwind, int NC>
     void explicitFaceTerms();
 
     const PolyMesh& mesh_;
