@@ -29,6 +29,7 @@ LinearSolverSettings readLinearSolver(const Dictionary& d) {
     LinearSolverSettings s;
     s.solver = d.getChoice("solver", linearSolvers().names());
     s.ordering = d.getChoiceOr("ordering", s.ordering, {"amd", "nesdis", "natural"});
+    s.dropTolerance = d.getOr<double>("dropTolerance", s.dropTolerance);
     s.tolerance = d.getOr<double>("tolerance", s.tolerance);
     s.maxIterations = d.getOr<int>("maxIterations", s.maxIterations);
     return s;

@@ -28,6 +28,7 @@ public:
 struct LinearSolverSettings {
     std::string solver = "cholmod"; // cholmod | conjugateGradient
     std::string ordering = "amd";   // cholmod: amd | nesdis | natural
+    double dropTolerance = 1e-16;   // cholmod: scaled factor entries below it are dropped (0: none)
     double tolerance = 1e-10;       // iterative solvers: relative residual
     int maxIterations = 1000;
 };

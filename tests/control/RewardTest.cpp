@@ -2,6 +2,8 @@
 // a stored force file.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -25,8 +27,9 @@ TEST(Reward, IsBaselineMinusMeanDragMinusWeightedMeanLift) {
 
 namespace {
 /// A force file like forceCoeffs writes, with Cd = 3.2 + 0.05 sin(2·2πft) and Cl = sin(2πft).
-fs::path syntheticForceFile(double f, double t1) {
-    const fs::path file = fs::temp_directory_path() / "dfdrl_reward_coefficient.dat";
+ForceHistory syntheticForceHistory(double f, double t1) {
+    // One file per process: ctest runs the tests of this file side by side.
+    const fs::path file = fs::temp_directory_path() / ("dfdrl_reward_coefficient_" + std::to_string(getpid()) + ".dat");
     std::ofstream out(file);
     out << "# Force coefficients\n# Time\tCd\tCl\n";
     const double dt = 5e-4;
@@ -34,23 +37,26 @@ fs::path syntheticForceFile(double f, double t1) {
         const double t = i * dt, w = 2 * std::numbers::pi * f * t;
         out << t << '\t' << 3.2 + 0.05 * std::sin(2 * w + 0.3) << '\t' << std::sin(w) << '\n';
     }
-    return file;
+    out.close();
+    ForceHistory history = ForceHistory::readFile(file);
+    fs::remove(file);
+    return history;
 }
 } // namespace
 
 TEST(Reward, BaselineIsTheMeanDragOverWholeLiftPeriods) {
-    const ForceHistory h = ForceHistory::readFile(syntheticForceFile(3.0, 10.0));
+    const ForceHistory h = syntheticForceHistory(3.0, 10.0);
     // [2.1, 9.05] holds 20.85 periods; a plain mean would be biased by the partial one.
     EXPECT_NEAR(baselineDrag(h, 2.1, 9.05), 3.2, 2e-6);
 }
 
 TEST(Reward, BaselineNeedsTwoPeriods) {
-    const ForceHistory h = ForceHistory::readFile(syntheticForceFile(3.0, 10.0));
+    const ForceHistory h = syntheticForceHistory(3.0, 10.0);
     try {
         baselineDrag(h, 1.0, 1.5);
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("dfdrl_reward_coefficient.dat"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("dfdrl_reward_coefficient_"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("at least two"), std::string::npos) << e.what();
     }
 }

@@ -20,6 +20,29 @@ SparseMatrix laplacian1D(int n) {
     A.setFromTriplets(t.begin(), t.end());
     return A;
 }
+
+// The 5-point operator on an m × m grid: diagonal 1 + 4ε, neighbours −ε.  Small ε: strongly
+// diagonally dominant, like the momentum operator (ε ~ ν Δt / h²); ε large: nearly a Laplacian.
+SparseMatrix gridOperator(int m, double eps) {
+    std::vector<Eigen::Triplet<double>> t;
+    const int n = m * m;
+    for (int y = 0; y < m; ++y)
+        for (int x = 0; x < m; ++x) {
+            const int k = y * m + x;
+            t.emplace_back(k, k, 1.0 + 4.0 * eps);
+            if (x + 1 < m) {
+                t.emplace_back(k, k + 1, -eps);
+                t.emplace_back(k + 1, k, -eps);
+            }
+            if (y + 1 < m) {
+                t.emplace_back(k, k + m, -eps);
+                t.emplace_back(k + m, k, -eps);
+            }
+        }
+    SparseMatrix A(n, n);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+}
 } // namespace
 
 class LinearSolvers : public ::testing::TestWithParam<std::string> {};
@@ -56,4 +79,41 @@ TEST(CholmodSolver, UnknownSolverNameListsChoices) {
         EXPECT_NE(std::string(e.what()).find("system/fvSolution:3:solvers.p.solver"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("cholmod, conjugateGradient"), std::string::npos);
     }
+}
+
+// Dropping the factor entries below 1e-16 (scaled) leaves the solution the same to round-off,
+// for one, two and three right-hand sides (on this matrix 40 % of the factor is dropped).
+TEST(CholmodSolver, DroppedFactorEntriesLeaveTheSolutionToRoundOff) {
+    const SparseMatrix A = gridOperator(60, 0.02);
+    LinearSolverSettings exactSettings;
+    exactSettings.dropTolerance = 0.0;
+    CholmodSolver exact(exactSettings), truncated(LinearSolverSettings{});
+    exact.setMatrix(A);
+    truncated.setMatrix(A);
+    EXPECT_DOUBLE_EQ(exact.keptShare(), 1.0);
+    EXPECT_LT(truncated.keptShare(), 0.6) << truncated.description();
+    EXPECT_NE(truncated.description().find("kept above 1e-16"), std::string::npos) << truncated.description();
+    for (int columns = 1; columns <= 3; ++columns) {
+        const Eigen::MatrixXd b = Eigen::MatrixXd::Random(A.rows(), columns);
+        Eigen::MatrixXd x0 = Eigen::MatrixXd::Zero(A.rows(), columns), x1 = x0;
+        exact.solve(b, x0);
+        truncated.solve(b, x1);
+        EXPECT_LT((x1 - x0).cwiseAbs().maxCoeff() / x0.cwiseAbs().maxCoeff(), 1e-14) << columns << " columns";
+        EXPECT_LT((A * x1 - b).norm() / b.norm(), 1e-14) << columns << " columns";
+    }
+}
+
+// A Laplacian's factor does not decay: nothing worth dropping, CHOLMOD's own solve is kept.
+TEST(CholmodSolver, LaplacianFactorIsKeptWhole) {
+    SparseMatrix A = gridOperator(40, 1e6);
+    CholmodSolver solver(LinearSolverSettings{});
+    solver.setMatrix(A);
+    EXPECT_GT(solver.keptShare(), 0.6);
+    EXPECT_EQ(solver.description().find("kept above"), std::string::npos) << solver.description();
+}
+
+TEST(CholmodSolver, NegativeDropToleranceIsRefused) {
+    LinearSolverSettings s;
+    s.dropTolerance = -1.0;
+    EXPECT_THROW(CholmodSolver solver(s), InputError);
 }
