@@ -2,11 +2,13 @@
 # cylinderFoamDRL against OpenFOAM's pimpleFoam (v1912, Debian package `openfoam`) on the very
 # same mesh, in one run on this machine, one core each, one after the other.
 #
-#   bench/solverVsPimpleFoam.sh [-g PRESET] [-t END_TIME] [-b BUILD_BIN]
+#   bench/solverVsPimpleFoam.sh [-g PRESET] [-t END_TIME] [-r REPEATS] [-b BUILD_BIN]
 #
 #   -g  mesh preset of cylinderMesh (coarse gridI gridII gridIII fine; default gridII)
 #   -t  simulated time of both runs (default 0.25 = 500 steps of 5e-4; use 8 to compare C_D and
 #       St on the periodic wake: pimpleFoam then takes several minutes)
+#   -r  runs of each, alternating (default 3): the table gives the medians, and the ratio line
+#       the median, lowest and highest of the ratios of the pairs run back to back
 #
 # pimpleFoam: PISO mode (1 outer, 2 pressure correctors), GAMG for p, symGaussSeidel for U,
 # Gauss linear convection, backward in time -- second order like ours. Prints cells, wall
@@ -16,13 +18,15 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 preset=gridII
 endTime=0.25
+repeats=3
 bin=$here/build/bin
-while getopts "g:t:b:" opt; do
+while getopts "g:t:r:b:" opt; do
   case $opt in
     g) preset=$OPTARG ;;
     t) endTime=$OPTARG ;;
+    r) repeats=$OPTARG ;;
     b) bin=$OPTARG ;;
-    *) sed -n '2,16p' "$0"; exit 2 ;;
+    *) sed -n '2,18p' "$0"; exit 2 ;;
   esac
 done
 command -v pimpleFoam > /dev/null || { echo "pimpleFoam not found: etc/install-dependencies.sh --openfoam" >&2; exit 1; }
@@ -35,11 +39,6 @@ of=$work/openfoam
 source "$here/bench/tutorialCase.sh"
 tutorialCase "$ours" "$preset" "$endTime" 1000
 cells=$(grep -oP 'Built \K[0-9]+' "$ours/log.mesh")
-
-# --- dfdrl
-/usr/bin/time -f "%M" -o "$work/rss.ours" "$bin/cylinderFoamDRL" -case "$ours" > "$work/log.ours"
-msOurs=$(grep -oP 'steps in [0-9.]+ s: \K[0-9.]+(?= ms per step)' "$work/log.ours")
-read -r cdOurs clOurs < <(tail -1 "$ours/postProcessing/forceCoeffs/0/coefficient.dat" | awk '{print $2, $3}')
 
 # --- OpenFOAM on the same mesh and the same initial/boundary values
 mkdir -p "$of/system" "$of/constant"
@@ -83,16 +82,41 @@ solvers
 PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }
 OFEOF
 } > "$of/system/fvSolution"
-(cd "$of" && /usr/bin/time -f "%M" -o "$work/rss.of" pimpleFoam > "$work/log.of" 2>&1) ||
-  { tail -30 "$work/log.of"; exit 1; }
-# wall time per step excluding start-up: between the first and the last step's ExecutionTime
-read -r msOf < <(awk '/^ExecutionTime/ {t[n++]=$3} END {printf "%.3f\n", 1000*(t[n-1]-t[0])/(n-1)}' "$work/log.of")
+
+# --- the runs, alternating; each starts from the same initial fields
+runOurs() {
+  rm -rf "$ours"/postProcessing "$ours"/[1-9]* "$ours"/0.[0-9]*
+  /usr/bin/time -f "%M" -o "$work/rss.ours" "$bin/cylinderFoamDRL" -case "$ours" > "$work/log.ours"
+  grep -oP 'steps in [0-9.]+ s: \K[0-9.]+(?= ms per step)' "$work/log.ours"
+}
+runOf() {
+  rm -rf "$of"/postProcessing "$of"/[1-9]* "$of"/0.[0-9]*
+  (cd "$of" && /usr/bin/time -f "%M" -o "$work/rss.of" pimpleFoam > "$work/log.of" 2>&1) ||
+    { tail -30 "$work/log.of" >&2; exit 1; }
+  # wall time per step excluding start-up: between the first and the last step's ExecutionTime
+  awk '/^ExecutionTime/ {t[n++]=$3} END {printf "%.3f\n", 1000*(t[n-1]-t[0])/(n-1)}' "$work/log.of"
+}
+median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
+: > "$work/pairs"
+for ((i = 1; i <= repeats; ++i)); do
+  a=$(runOurs)
+  b=$(runOf)
+  echo "$a $b" >> "$work/pairs"
+  echo "run $i: cylinderFoamDRL $a ms, pimpleFoam $b ms per step" >&2
+done
+msOurs=$(awk '{print $1}' "$work/pairs" | median)
+msOf=$(awk '{print $2}' "$work/pairs" | median)
+ratios=$(awk '{printf "%.2f\n", $2 / $1}' "$work/pairs")
+read -r cdOurs clOurs < <(tail -1 "$ours/postProcessing/forceCoeffs/0/coefficient.dat" | awk '{print $2, $3}')
 # columns by the names in the last header line (their order differs between OpenFOAM versions)
 read -r cdOf clOf < <(awk '/^#/ {for (i = 2; i <= NF; ++i) col[$i] = i - 1} !/^#/ {last = $0}
   END {split(last, v); print v[col["Cd"]], v[col["Cl"]]}' "$of/postProcessing/forceCoeffs/0/coefficient.dat")
 
-ratio=$(awk -v a="$msOf" -v b="$msOurs" 'BEGIN {printf "%.1f", a / b}')
+ratio=$(echo "$ratios" | median)
+low=$(echo "$ratios" | sort -g | head -1)
+high=$(echo "$ratios" | sort -g | tail -1)
 printf '\n%-16s %10s %14s %12s %10s %10s\n' "solver" "cells" "ms per step" "max RSS MB" "Cd(end)" "Cl(end)"
 printf '%-16s %10s %14s %12.1f %10.4f %10.4f\n' "cylinderFoamDRL" "$cells" "$msOurs" "$(($(cat "$work/rss.ours") / 1024))" "$cdOurs" "$clOurs"
 printf '%-16s %10s %14s %12.1f %10.4f %10.4f\n' "pimpleFoam" "$cells" "$msOf" "$(($(cat "$work/rss.of") / 1024))" "$cdOf" "$clOf"
-printf '\nspeed-up (pimpleFoam / cylinderFoamDRL, wall time per step): %sx  (simulated time %s)\n' "$ratio" "$endTime"
+printf '\nspeed-up (pimpleFoam / cylinderFoamDRL, wall time per step): median %.1fx over %s pairs (%.1fx to %.1fx), simulated time %s\n' \
+  "$ratio" "$repeats" "$low" "$high" "$endTime"
