@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include "core/Error.hpp"
+#include "finiteVolume/FaceSums.hpp"
 
 namespace dfdrl {
 
@@ -48,23 +49,22 @@ FluxReconstruction::FluxReconstruction(const FvGeometry& geo) : geo_(geo) {
 
 void FluxReconstruction::reconstruct(const Eigen::VectorXd& faceFlux, CellGradients& r) const {
     const PolyMesh& mesh = geo_.mesh();
-    const Label n = mesh.nCells(), nI = mesh.nInternalFaces();
+    const Label n = mesh.nCells();
     const auto& own = mesh.owner();
-    const auto& nei = mesh.neighbour();
-    r.setZero(n, 3);
-    // r holds Σ_f n_f F_f first: the same sign from both sides, since n_f F_f does not change
-    // when the face's orientation does.
-    for (Label f = 0; f < nI; ++f) {
-        const Vector s = unitNormals_[f] * faceFlux[f];
-        Eigen::Map<Vector>(r.data() + 3 * own[f]) += s;
-        Eigen::Map<Vector>(r.data() + 3 * nei[f]) += s;
-    }
+    // Σ_f n_f F_f first, in three columns: the same sign from both sides, since n_f F_f does
+    // not change when the face's orientation does.
+    sums_.setZero(n, 3);
+    double* sum[3] = {sums_.col(0).data(), sums_.col(1).data(), sums_.col(2).data()};
+    accumulateFaceSums<3>(mesh, {sum[0], sum[1], sum[2]}, {1.0, 1.0, 1.0}, [&](Label f, Label, Label, double* v) {
+        for (int d = 0; d < 3; ++d)
+            v[d] = unitNormals_[f][d] * faceFlux[f];
+    });
     for (const auto& b : geo_.activeBoundaryFaces())
-        Eigen::Map<Vector>(r.data() + 3 * own[b.face]) += unitNormals_[b.face] * faceFlux[b.face];
-    for (Label P = 0; P < n; ++P) {
-        Eigen::Map<Vector> row(r.data() + 3 * P);
-        row = inverse_[P] * Vector(row);
-    }
+        for (int d = 0; d < 3; ++d)
+            sum[d][own[b.face]] += unitNormals_[b.face][d] * faceFlux[b.face];
+    r.resize(n, 3);
+    for (Label P = 0; P < n; ++P)
+        Eigen::Map<Vector>(r.data() + 3 * P) = inverse_[P] * Vector(sum[0][P], sum[1][P], sum[2][P]);
 }
 
 } // namespace dfdrl

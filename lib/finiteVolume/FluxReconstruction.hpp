@@ -29,6 +29,7 @@ private:
     const FvGeometry& geo_;
     std::vector<Vector> unitNormals_;      // S_f/|S_f| on every face
     std::vector<Eigen::Matrix3d> inverse_; // T_P⁻¹, zero in unresolved directions
+    mutable Eigen::MatrixXd sums_;         // work: Σ_f n_f F_f by component
 };
 
 } // namespace dfdrl

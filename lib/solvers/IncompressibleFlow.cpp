@@ -205,9 +205,17 @@ void IncompressibleFlow::explicitFaceTerms() {
         }
         accumulateFaceSums<NC>(
             mesh_, rhs, sign,
-            [&](Label f, Label, Label, double* v) {
-                for (int i = 0; i < NC; ++i)
-                    v[i] = gammaNonOrth * nonOrthFlux(f, gradU_, comps[i]);
+            [&](Label f, Label P, Label N, double* v) {
+                const Vector kf = gammaNonOrth * k[f];
+                const double wf = w[f];
+                const double* gP = gradU_.data() + P * gradU_.cols();
+                const double* gN = gradU_.data() + N * gradU_.cols();
+                for (int i = 0; i < NC; ++i) {
+                    const int c0 = 3 * comps[i];
+                    v[i] = 0.0;
+                    for (int d = 0; d < 3; ++d)
+                        v[i] += kf[d] * (wf * gP[c0 + d] + (1.0 - wf) * gN[c0 + d]);
+                }
             },
             &geo_.nonOrthogonalFaces());
     }
@@ -302,7 +310,6 @@ void IncompressibleFlow::predictVelocity() {
 void IncompressibleFlow::computePredictedFluxes() {
     ScopedTimer t(timers_["fluxes"]);
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
     const auto& S = mesh_.faceAreas();
     const auto& w = geo_.weights();
@@ -324,18 +331,27 @@ void IncompressibleFlow::computePredictedFluxes() {
     divStar_.setZero();
     // Rhie–Chow: the face flux of u* with the cell pressure gradient swapped for the compact
     // face one,  φ* = ū*_f·S + Δt a_f [ (∇p)‾_f·d − (p_N − p_P) ].
-    for (Label f = 0; f < nI; ++f) {
-        const Label P = own[f], N = nei[f];
-        double uS = 0.0, gd = 0.0;
-        const Vector d = Cc[N] - Cc[P];
-        for (int c : components_) {
-            uS += (w[f] * Ustar_(P, c) + (1.0 - w[f]) * Ustar_(N, c)) * S[f][c];
-            gd += (w[f] * gradP_(P, c) + (1.0 - w[f]) * gradP_(N, c)) * d[c];
-        }
-        phiStar_[f] = uS + dt * a[f] * (gd - (p(N, 0) - p(P, 0)));
-        divStar_[P] += phiStar_[f];
-        divStar_[N] -= phiStar_[f];
+    const int nc = static_cast<int>(components_.size());
+    const double* uStar[3];
+    int comps[3];
+    for (int i = 0; i < nc; ++i) {
+        comps[i] = components_[i];
+        uStar[i] = Ustar_.col(comps[i]).data();
     }
+    const double* gradP = gradP_.data(); // row-major, 3 per cell
+    accumulateFaceSums<1>(mesh_, {divStar_.data()}, {-1.0}, [&](Label f, Label P, Label N, double* v) {
+        const double wf = w[f];
+        const Vector& Sf = S[f];
+        const Vector& xP = Cc[P];
+        const Vector& xN = Cc[N];
+        double uS = 0.0, gd = 0.0;
+        for (int i = 0; i < nc; ++i) {
+            const int c = comps[i];
+            uS += (wf * uStar[i][P] + (1.0 - wf) * uStar[i][N]) * Sf[c];
+            gd += (wf * gradP[3 * P + c] + (1.0 - wf) * gradP[3 * N + c]) * (xN[c] - xP[c]);
+        }
+        phiStar_[f] = v[0] = uS + dt * a[f] * (gd - (p(N, 0) - p(P, 0)));
+    });
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
         double uS = 0.0;
@@ -461,8 +477,11 @@ void IncompressibleFlow::checkDivergence() {
     report_.continuityError = contErr;
 
     const Vector& x = mesh_.cellCentres()[worst];
-    const bool nanU = !U_.cells().allFinite(), nanP = !p_.cells().allFinite();
-    if (nanU || nanP || std::isnan(coMax)) {
+    // A non-finite U or p reaches the fluxes within the step (through u* and δp), so a finite
+    // Courant number and continuity error mean finite fields: the cells are searched only then.
+    const bool finite = std::isfinite(coMax) && std::isfinite(contErr);
+    const bool nanU = !finite && !U_.cells().allFinite(), nanP = !finite && !p_.cells().allFinite();
+    if (nanU || nanP) {
         Label bad = worst;
         for (Label c = 0; c < n; ++c)
             if (!U_.cells().row(c).allFinite() || !std::isfinite(p_.cells()(c, 0))) {
@@ -473,7 +492,7 @@ void IncompressibleFlow::checkDivergence() {
         throw DivergenceError(fmt::format("time {:g} (step {}): {} is not a number in cell {} at ({:g} {:g} {:g})",
                                           time_, timeIndex_, nanU ? "U" : "p", bad, xb.x(), xb.y(), xb.z()));
     }
-    if (coMax > settings_.maxCourant)
+    if (!(coMax <= settings_.maxCourant))
         throw DivergenceError(fmt::format("time {:g} (step {}): Courant number {:g} in cell {} at ({:g} {:g} {:g}) "
                                           "exceeds maxCourant {:g}",
                                           time_, timeIndex_, coMax, worst, x.x(), x.y(), x.z(),

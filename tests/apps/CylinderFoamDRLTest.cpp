@@ -70,6 +70,24 @@ TEST(CylinderFoamDRL, RestartContinuesAsIfUninterrupted) {
     EXPECT_EQ(a, b);
 }
 
+// A run that diverges stops with the time, the cell and the Courant number, exits non-zero, and
+// leaves the time folders written before it complete (none half-written for the failed step).
+TEST(CylinderFoamDRL, DivergenceStopsTheRunAndKeepsTheLastGoodTime) {
+    const fs::path dir = coarseCase("diverging", "0.01", "0.01");
+    ASSERT_EQ(run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string()).status, 0);
+    const std::string good = readFile(dir / "0.01/U");
+    substituteInFile(dir / "system/controlDict", "endTime: 0.01", "endTime: 0.02");
+    substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "maxCourant: 0.001");
+    const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("time 0.0105 (step 21): Courant number"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("exceeds maxCourant 0.001"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the last written time folder holds the last good state"), std::string::npos) << r.output;
+    EXPECT_EQ(readFile(dir / "0.01/U"), good);
+    for (const auto& entry : fs::directory_iterator(dir))
+        EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+}
+
 TEST(CylinderFoamDRLInputErrors, TypoInControlDictNamesFileLineAndKey) {
     const fs::path dir = coarseCase("typo", "0.01", "0.01");
     substituteInFile(dir / "system/controlDict", "reportInterval:", "reportIntervall:");

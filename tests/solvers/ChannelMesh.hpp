@@ -1,6 +1,11 @@
 #pragma once
-// The channel of the solver tests: 2 × 1 (H = 1), one cell thick; patches left, right, bottom, top.
+// The channel of the solver tests: 2 × 1 (H = 1), one cell thick; patches left, right, bottom,
+// top; and the flow through it from rest: parabolic inlet, no-slip walls, fixed-pressure outlet.
+#include <memory>
+
+#include "finiteVolume/StandardConditions.hpp"
 #include "mesh/BoxMesh.hpp"
+#include "solvers/IncompressibleFlow.hpp"
 
 namespace dfdrl::test {
 
@@ -14,6 +19,26 @@ inline BoxMeshSettings channelMesh(int ny, double distortion, bool triangles) {
     s.distortion = distortion;
     s.triangles = triangles;
     return s;
+}
+
+/// The flow with inlet peak velocity Um; call initialiseFluxes() before advancing.
+inline std::unique_ptr<IncompressibleFlow> channelFlow(const PolyMesh& mesh, double Um, double nu, double dt) {
+    VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
+    VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
+    const Label left = mesh.findPatch("left"), right = mesh.findPatch("right");
+    U.setCondition(left, std::make_unique<ParabolicInletCondition>(mesh, left, Um));
+    U.setCondition(right, std::make_unique<ZeroGradientCondition>(mesh, right, 3));
+    p.setCondition(left, std::make_unique<ZeroGradientCondition>(mesh, left, 1));
+    p.setCondition(right, std::make_unique<FixedValueCondition>(mesh, right, Eigen::MatrixXd::Zero(1, 1)));
+    for (const char* wall : {"bottom", "top"}) {
+        const Label i = mesh.findPatch(wall);
+        U.setCondition(i, std::make_unique<NoSlipCondition>(mesh, i));
+        p.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 1));
+    }
+    IncompressibleFlowSettings settings;
+    settings.nu = nu;
+    settings.deltaT = dt;
+    return std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
 }
 
 } // namespace dfdrl::test

@@ -17,25 +17,6 @@ struct Channel {
     explicit Channel(const BoxMeshSettings& s) : mesh(buildBoxMesh(s)) {}
 };
 
-std::unique_ptr<IncompressibleFlow> makeChannelFlow(const PolyMesh& mesh, double Um, double nu, double dt) {
-    VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
-    VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
-    const Label left = mesh.findPatch("left"), right = mesh.findPatch("right");
-    const Label bottom = mesh.findPatch("bottom"), top = mesh.findPatch("top");
-    U.setCondition(left, std::make_unique<ParabolicInletCondition>(mesh, left, Um));
-    U.setCondition(right, std::make_unique<ZeroGradientCondition>(mesh, right, 3));
-    U.setCondition(bottom, std::make_unique<NoSlipCondition>(mesh, bottom));
-    U.setCondition(top, std::make_unique<NoSlipCondition>(mesh, top));
-    p.setCondition(left, std::make_unique<ZeroGradientCondition>(mesh, left, 1));
-    p.setCondition(right, std::make_unique<FixedValueCondition>(mesh, right, Eigen::MatrixXd::Zero(1, 1)));
-    p.setCondition(bottom, std::make_unique<ZeroGradientCondition>(mesh, bottom, 1));
-    p.setCondition(top, std::make_unique<ZeroGradientCondition>(mesh, top, 1));
-    IncompressibleFlowSettings settings;
-    settings.nu = nu;
-    settings.deltaT = dt;
-    return std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
-}
-
 struct ChannelResult {
     double velocityError; // max over the developed half
     double pressureGradient;
@@ -45,7 +26,7 @@ struct ChannelResult {
 ChannelResult runChannel(int ny, double distortion, bool triangles) {
     const Channel ch(test::channelMesh(ny, distortion, triangles));
     const double Um = 1.0, nu = 0.1, H = 1.0;
-    auto flow = makeChannelFlow(ch.mesh, Um, nu, 0.1 / ny);
+    auto flow = test::channelFlow(ch.mesh, Um, nu, 0.1 / ny);
     for (int i = 0; i < 200 * ny; ++i) // t = 20: the slowest mode has decayed by e^-20
         flow->advance();
     ChannelResult r{0.0, 0.0, flow->lastStep().continuityError};
