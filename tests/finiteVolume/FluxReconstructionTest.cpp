@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "finiteVolume/FluxReconstruction.hpp"
-#include "mesh/BoxMesh.hpp"
+#include "TestMeshes.hpp"
 
 using namespace dfdrl;
 
@@ -31,34 +31,9 @@ void expectExactForUniformVector(const BoxMeshSettings& s) {
 
 } // namespace
 
-TEST(FluxReconstruction, ExactOnDistortedHexes) {
-    BoxMeshSettings s;
-    s.nx = 7;
-    s.ny = 5;
-    s.distortion = 0.05;
-    expectExactForUniformVector(s);
-}
-
-TEST(FluxReconstruction, ExactOnRandomPrisms) {
-    BoxMeshSettings s;
-    s.nx = 6;
-    s.ny = 6;
-    s.randomDistortion = true;
-    s.distortion = 0.1;
-    s.triangles = true;
-    expectExactForUniformVector(s);
-}
-
-TEST(FluxReconstruction, ExactOnPrismsIn3D) {
-    BoxMeshSettings s;
-    s.nx = 4;
-    s.ny = 4;
-    s.nz = 3;
-    s.twoD = false;
-    s.max = Vector(1, 1, 1);
-    s.triangles = true;
-    expectExactForUniformVector(s);
-}
+TEST(FluxReconstruction, ExactOnDistortedHexes) { expectExactForUniformVector(test::distortedHexes()); }
+TEST(FluxReconstruction, ExactOnRandomPrisms) { expectExactForUniformVector(test::randomPrisms()); }
+TEST(FluxReconstruction, ExactOnPrismsIn3D) { expectExactForUniformVector(test::prisms3D()); }
 
 // A face that carries no correction (the velocity is prescribed there) still counts in T: the
 // reconstructed vector loses its component along that face's normal, as the velocity correction

@@ -5,7 +5,7 @@
 
 #include "finiteVolume/Gradient.hpp"
 #include "finiteVolume/StandardConditions.hpp"
-#include "mesh/BoxMesh.hpp"
+#include "TestMeshes.hpp"
 
 using namespace dfdrl;
 
@@ -39,53 +39,19 @@ void expectExactOnLinearField(const BoxMeshSettings& s) {
             }
 }
 
-// Prisms from quads whose interior points are displaced at random by up to 0.1 h.
-BoxMeshSettings randomPrisms() {
-    BoxMeshSettings s;
-    s.nx = 6;
-    s.ny = 6;
-    s.randomDistortion = true;
-    s.distortion = 0.1;
-    s.triangles = true;
-    return s;
-}
-
-BoxMeshSettings unitCube(int nx, int ny, int nz) {
-    BoxMeshSettings s;
-    s.nx = nx;
-    s.ny = ny;
-    s.nz = nz;
-    s.twoD = false;
-    s.max = Vector(1, 1, 1);
-    return s;
-}
-
-// Three layers of prisms in a unit cube.
-BoxMeshSettings prisms3D() {
-    BoxMeshSettings s = unitCube(4, 4, 3);
-    s.triangles = true;
-    return s;
-}
-
 } // namespace
 
-TEST(Gradient, LeastSquaresExactOnDistortedHexes) {
-    BoxMeshSettings s;
-    s.nx = 7;
-    s.ny = 5;
-    s.distortion = 0.05;
-    expectExactOnLinearField(s);
-}
+TEST(Gradient, LeastSquaresExactOnDistortedHexes) { expectExactOnLinearField(test::distortedHexes()); }
 
-TEST(Gradient, LeastSquaresExactOnRandomPrisms) { expectExactOnLinearField(randomPrisms()); }
+TEST(Gradient, LeastSquaresExactOnRandomPrisms) { expectExactOnLinearField(test::randomPrisms()); }
 
 TEST(Gradient, LeastSquaresExactOnDistorted3DHexes) {
-    BoxMeshSettings s = unitCube(5, 4, 3);
+    BoxMeshSettings s = test::unitCube(5, 4, 3);
     s.distortion = 0.05;
     expectExactOnLinearField(s);
 }
 
-TEST(Gradient, LeastSquaresExactOn3DPrisms) { expectExactOnLinearField(prisms3D()); }
+TEST(Gradient, LeastSquaresExactOn3DPrisms) { expectExactOnLinearField(test::prisms3D()); }
 
 namespace {
 
@@ -151,11 +117,11 @@ TEST(BoundaryConsistentGradient, ExactOnLinearFieldOnPrisms) {
 }
 
 TEST(BoundaryConsistentGradient, ExactOnLinearFieldOnRandomPrisms) {
-    expectConsistentOnLinearField(randomPrisms(), GradientScheme::leastSquares, 3);
+    expectConsistentOnLinearField(test::randomPrisms(), GradientScheme::leastSquares, 3);
 }
 
 TEST(BoundaryConsistentGradient, ExactOnLinearFieldOn3DPrisms) {
-    expectConsistentOnLinearField(prisms3D(), GradientScheme::leastSquares, 3);
+    expectConsistentOnLinearField(test::prisms3D(), GradientScheme::leastSquares, 3);
 }
 
 TEST(BoundaryConsistentGradient, NothingToCorrectOnUniformHexes) {

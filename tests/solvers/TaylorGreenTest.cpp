@@ -9,47 +9,28 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include "finiteVolume/StandardConditions.hpp"
 #include "mesh/BoxMesh.hpp"
-#include "solvers/IncompressibleFlow.hpp"
+#include "ExactSolution.hpp"
 
 using namespace dfdrl;
 
 namespace {
 
-struct TaylorGreen {
-    double nu = 0.01;
-    double decay(double t) const { return std::exp(-2.0 * M_PI * M_PI * nu * t); }
-    Vector velocity(const Vector& x, double t) const {
-        const double F = decay(t);
+constexpr double nu = 0.01;
+
+test::VelocityField taylorGreen() {
+    return [](const Vector& x, double t) {
+        const double F = std::exp(-2.0 * M_PI * M_PI * nu * t);
         return Vector(-std::cos(M_PI * x.x()) * std::sin(M_PI * x.y()) * F,
                       std::sin(M_PI * x.x()) * std::cos(M_PI * x.y()) * F, 0.0);
-    }
-};
-
-// The exact velocity on the walls at the time the solver asks for.
-class TaylorGreenWall : public BoundaryCondition {
-public:
-    TaylorGreenWall(const PolyMesh& mesh, Label patch, const TaylorGreen& vortex)
-        : BoundaryCondition(mesh, patch, 3), vortex_(vortex) {
-        weight_.setOnes();
-        update(0.0);
-    }
-    std::string type() const override { return "taylorGreenWall"; }
-    void update(double time) override {
-        for (Label i = 0; i < size(); ++i)
-            ref_.row(i) = vortex_.velocity(mesh().faceCentres()[patch().start + i], time).transpose();
-    }
-
-private:
-    TaylorGreen vortex_;
-};
+    };
+}
 
 // Max |u − u_exact| over the cells at t = 0.5.
 double taylorGreenError(int n, bool triangles, double distortion) {
-    const TaylorGreen vortex;
+    const test::VelocityField exact = taylorGreen();
     BoxMeshSettings s;
     s.min = Vector(-0.5, -0.5, 0.0);
     s.max = Vector(0.5, 0.5, 0.1);
@@ -61,33 +42,24 @@ double taylorGreenError(int n, bool triangles, double distortion) {
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
     for (const char* wall : {"left", "right", "bottom", "top"}) {
         const Label i = mesh.findPatch(wall);
-        U.setCondition(i, std::make_unique<TaylorGreenWall>(mesh, i, vortex));
+        U.setCondition(i, std::make_unique<test::ExactVelocityCondition>(mesh, i, exact));
         p.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 1));
     }
-    for (Label c = 0; c < mesh.nCells(); ++c)
-        U.cells().row(c) = vortex.velocity(mesh.cellCentres()[c], 0.0).transpose();
+    test::setExactVelocity(U, exact);
     IncompressibleFlowSettings settings;
-    settings.nu = vortex.nu;
+    settings.nu = nu;
     settings.deltaT = 0.2 / n; // Courant number ≈ 0.2
     IncompressibleFlow flow(mesh, std::move(U), std::move(p), settings);
     flow.initialiseFluxes();
     const int steps = static_cast<int>(std::lround(0.5 / settings.deltaT));
     for (int i = 0; i < steps; ++i)
         flow.advance();
-    double error = 0.0;
-    for (Label c = 0; c < mesh.nCells(); ++c) {
-        const Vector u = flow.U().cells().row(c).transpose();
-        error = std::max(error, (u - vortex.velocity(mesh.cellCentres()[c], flow.time())).norm());
-    }
-    return error;
+    return test::maxVelocityError(flow, exact);
 }
 
 void expectSecondOrder(bool triangles, double distortion) {
-    const double coarse = taylorGreenError(16, triangles, distortion);
-    const double fine = taylorGreenError(32, triangles, distortion);
-    const double order = std::log2(coarse / fine);
-    std::printf("max velocity error at t = 0.5: %.4e (16 x 16) -> %.4e (32 x 32): order %.2f\n", coarse, fine, order);
-    EXPECT_GT(order, 1.7) << "errors " << coarse << " -> " << fine;
+    test::expectSecondOrder(taylorGreenError(16, triangles, distortion), taylorGreenError(32, triangles, distortion),
+                            "at t = 0.5, 16 x 16 -> 32 x 32");
 }
 
 } // namespace
