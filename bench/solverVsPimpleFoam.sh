@@ -5,8 +5,9 @@
 #   bench/solverVsPimpleFoam.sh [-g PRESET] [-t END_TIME] [-r REPEATS] [-b BUILD_BIN]
 #
 #   -g  mesh preset of cylinderMesh (coarse gridI gridII gridIII fine; default gridII)
-#   -t  simulated time of both runs (default 0.25 = 500 steps of 5e-4; use 8 to compare C_D and
-#       St on the periodic wake: pimpleFoam then takes several minutes)
+#   -t  simulated time of both runs (default 0.25 = 500 steps of 5e-4); from 4 on, the mean and
+#       maximum C_D, maximum C_L and St (lift up-crossings) of both over the second half are
+#       printed too (-t 8 -r 1: pimpleFoam then takes about 8 minutes)
 #   -r  runs of each, alternating (default 3): the table gives the medians, and the ratio line
 #       the median, lowest and highest of the ratios of the pairs run back to back
 #
@@ -26,7 +27,7 @@ while getopts "g:t:r:b:" opt; do
     t) endTime=$OPTARG ;;
     r) repeats=$OPTARG ;;
     b) bin=$OPTARG ;;
-    *) sed -n '2,18p' "$0"; exit 2 ;;
+    *) sed -n '2,19p' "$0"; exit 2 ;;
   esac
 done
 command -v pimpleFoam > /dev/null || { echo "pimpleFoam not found: etc/install-dependencies.sh --openfoam" >&2; exit 1; }
@@ -120,3 +121,16 @@ printf '%-16s %10s %14s %12.1f %10.4f %10.4f\n' "cylinderFoamDRL" "$cells" "$msO
 printf '%-16s %10s %14s %12.1f %10.4f %10.4f\n' "pimpleFoam" "$cells" "$msOf" "$(($(cat "$work/rss.of") / 1024))" "$cdOf" "$clOf"
 printf '\nspeed-up (pimpleFoam / cylinderFoamDRL, wall time per step): median %.1fx over %s pairs (%.1fx to %.1fx), simulated time %s\n' \
   "$ratio" "$repeats" "$low" "$high" "$endTime"
+
+# On a long enough run (the wake sheds from t ≈ 2), the shedding of both over the second half.
+if awk -v t="$endTime" 'BEGIN {exit !(t >= 4)}'; then
+  from=$(awk -v t="$endTime" 'BEGIN {print t / 2}')
+  value() { awk -v k="$2" '$1 == k {print $2}' "$1/postProcessing/forceCoeffs/summary.dat"; }
+  printf '\n%-16s %12s %12s %12s %8s   (t from %s)\n' "solver" "mean Cd" "max Cd" "max Cl" "St" "$from"
+  for pair in "cylinderFoamDRL:$ours" "pimpleFoam:$of"; do
+    name=${pair%%:*} dir=${pair#*:}
+    "$bin/forceSummary" -case "$dir" -from "$from" -segment "$from" > "$work/log.summary.$name"
+    printf '%-16s %12.4f %12.4f %12.4f %8.4f\n' "$name" "$(value "$dir" meanCd)" "$(value "$dir" maxCd)" \
+      "$(value "$dir" maxCl)" "$(value "$dir" StCrossings)"
+  done
+fi
