@@ -61,7 +61,6 @@ std::string entryName(const std::string& layout, const std::string& parameter, c
     return fmt::format("{}{}{}-{}-seed{}", layout, p.empty() ? "" : "-", p, state == "vanilla" ? "vanilla" : "DF", seed);
 }
 
-/// Means over the last `n` rows of columns of training/learningCurve.dat.
 /// The share of an entry's training done: the episodes in its learning curve over those its
 /// agentProperties plans (0 before the sub-case exists).
 double trainedShare(const fs::path& sub) {
@@ -72,6 +71,7 @@ double trainedShare(const fs::path& sub) {
     return std::min(1.0, done / static_cast<double>(std::max(1L, planned)));
 }
 
+/// Means over the last 10 rows of training/learningCurve.dat, and dfEval's drag reduction.
 SweepResult readResult(const fs::path& sub) {
     const std::vector<std::vector<double>> rows = readLearningCurve(sub / "training/learningCurve.dat").rows;
     if (rows.empty())

@@ -205,17 +205,9 @@ void IncompressibleFlow::explicitFaceTerms() {
         }
         accumulateFaceSums<NC>(
             mesh_, rhs, sign,
-            [&](Label f, Label P, Label N, double* v) {
-                const Vector kf = gammaNonOrth * k[f];
-                const double wf = w[f];
-                const double* gP = gradU_.data() + P * gradU_.cols();
-                const double* gN = gradU_.data() + N * gradU_.cols();
-                for (int i = 0; i < NC; ++i) {
-                    const int c0 = 3 * comps[i];
-                    v[i] = 0.0;
-                    for (int d = 0; d < 3; ++d)
-                        v[i] += kf[d] * (wf * gP[c0 + d] + (1.0 - wf) * gN[c0 + d]);
-                }
+            [&](Label f, Label, Label, double* v) {
+                for (int i = 0; i < NC; ++i)
+                    v[i] = gammaNonOrth * nonOrthFlux(f, gradU_, comps[i]);
             },
             &geo_.nonOrthogonalFaces());
     }
