@@ -7,6 +7,7 @@
 #include <fstream>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -72,11 +73,13 @@ double trainedShare(const fs::path& sub) {
     return std::min(1.0, done / static_cast<double>(std::max(1L, planned)));
 }
 
-/// Means over the last 10 rows of training/learningCurve.dat, and dfEval's drag reduction.
-SweepResult readResult(const fs::path& sub) {
-    const std::vector<std::vector<double>> rows = readLearningCurve(sub / "training/learningCurve.dat").rows;
+/// Means over the last 10 rows of a learning curve (`sub`/training/learningCurve.dat) and dfEval's drag
+/// reduction (its evaluation/ summary).
+SweepResult measureResult(const fs::path& sub) {
+    const fs::path curve = sub / "training/learningCurve.dat";
+    const std::vector<std::vector<double>> rows = readLearningCurve(curve).rows;
     if (rows.empty())
-        throw IOError(fmt::format("{}: no episodes in the learning curve", (sub / "training/learningCurve.dat").string()));
+        throw IOError(fmt::format("{}: no episodes in the learning curve", curve.string()));
     const std::size_t n = std::min<std::size_t>(10, rows.size());
     SweepResult r;
     for (std::size_t i = rows.size() - n; i < rows.size(); ++i) {
@@ -94,6 +97,150 @@ SweepResult readResult(const fs::path& sub) {
     }
     if (!found)
         throw IOError(fmt::format("{}: dfEval left no dragReduction in its summary", sub.string()));
+    return r;
+}
+
+fs::path resultsOf(const fs::path& caseDir, const SweepEntry& entry) { return caseDir / "sweep" / entry.name / "results"; }
+
+/// The agentProperties of an entry's sub-case: the parent's with the entry's state, seed and the sweep's
+/// environments and episodes.
+std::string agentPropertiesOf(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan) {
+    YAML::Node agent = YAML::LoadFile((parent / "constant/agentProperties").string());
+    agent["state"]["type"] = entry.state;
+    if (entry.state == "vanilla") { // keys the vanilla state does not take
+        agent["state"].remove("history");
+        agent["state"].remove("actionScale");
+    }
+    agent["training"]["seed"] = entry.seed;
+    agent["training"]["environments"] = plan.environments;
+    if (plan.episodes > 0)
+        agent["training"]["episodes"] = plan.episodes;
+    YAML::Emitter out;
+    out << agent;
+    return std::string("# written by probeSweep\n") + out.c_str() + "\n";
+}
+
+std::string sensorPropertiesOf(const SweepEntry& entry) { return "# written by probeSweep\n" + entry.sensorYaml + "\n"; }
+
+/// The dictionaries an entry's results record (relative to the case), and what the sweep gives each now.
+std::vector<std::pair<std::string, std::string>> expectedSettings(const fs::path& parent, const SweepEntry& entry,
+                                                                  const SweepPlan& plan) {
+    std::vector<std::pair<std::string, std::string>> files = {
+        {"constant/agentProperties", agentPropertiesOf(parent, entry, plan)},
+        {"constant/sensorProperties", sensorPropertiesOf(entry)}};
+    for (const char* name : {"constant/controlProperties", "constant/transportProperties", "system/controlDict",
+                             "system/fvSchemes", "system/fvSolution"})
+        if (fs::exists(parent / name)) {
+            std::ifstream in(parent / name);
+            files.emplace_back(name, std::string(std::istreambuf_iterator<char>(in), {}));
+        }
+    return files;
+}
+
+/// The first place where two YAML documents differ ("sac.learningRate: 0.001 against 0.0003"), or nothing.
+std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node& b, const std::string& at) {
+    const std::string where = at.empty() ? "the top level" : at;
+    if (a.Type() != b.Type())
+        return fmt::format("{}: {} against {}", where, emit(a), emit(b));
+    if (a.IsScalar())
+        return a.Scalar() == b.Scalar() ? std::nullopt
+                                        : std::optional(fmt::format("{}: {} against {}", where, a.Scalar(), b.Scalar()));
+    if (a.IsSequence()) {
+        if (a.size() != b.size())
+            return fmt::format("{}: {} against {}", where, emit(a), emit(b));
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (auto d = firstDifference(a[i], b[i], fmt::format("{}[{}]", at, i)))
+                return d;
+        return std::nullopt;
+    }
+    if (a.IsMap()) {
+        const auto keyPath = [&](const std::string& key) { return at.empty() ? key : at + "." + key; };
+        for (const auto& kv : a) {
+            const std::string key = kv.first.as<std::string>();
+            if (!b[key])
+                return fmt::format("{}: {} against nothing", keyPath(key), emit(kv.second));
+            if (auto d = firstDifference(kv.second, b[key], keyPath(key)))
+                return d;
+        }
+        for (const auto& kv : b)
+            if (!a[kv.first.as<std::string>()])
+                return fmt::format("{}: nothing against {}", keyPath(kv.first.as<std::string>()), emit(kv.second));
+    }
+    return std::nullopt;
+}
+
+/// Refuses (InputError) an entry whose settings (the dictionaries under `settingsRoot`: its results'
+/// settings/ or a started sub-case itself) differ from what the sweep gives it now; `what` names it.
+void checkSettings(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan, const fs::path& settingsRoot,
+                   const fs::path& what) {
+    const auto refuse = [&](const std::string& difference) {
+        return InputError(fmt::format("sweep entry {} has other settings than the sweep gives it now: {}; remove {} "
+                                      "to run it again, or restore the settings it ran with",
+                                      entry.name, difference, what.string()));
+    };
+    for (const auto& [name, expected] : expectedSettings(parent, entry, plan)) {
+        const fs::path recorded = settingsRoot / name;
+        if (!fs::exists(recorded))
+            throw refuse(fmt::format("there is no {}", recorded.string()));
+        if (auto d = firstDifference(YAML::LoadFile(recorded.string()), YAML::Load(expected), ""))
+            throw refuse(fmt::format("{}, {} (the entry's value first)", recorded.string(), *d));
+    }
+}
+
+/// The same for a finished entry's results folder, with the evaluation it ran.
+void checkResults(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan, const fs::path& results) {
+    checkSettings(parent, entry, plan, results / "settings", results);
+    const fs::path file = results / "result.dat";
+    const YAML::Node result = YAML::LoadFile(file.string());
+    if (result["evaluationActions"].as<long>(-1) != plan.evaluationActions)
+        throw InputError(fmt::format("sweep entry {} has other settings than the sweep gives it now: {}, "
+                                     "evaluationActions: {} against {}; remove {} to run it again",
+                                     entry.name, file.string(), result["evaluationActions"].as<std::string>("nothing"),
+                                     plan.evaluationActions, results.string()));
+}
+
+/// Packs a trained and evaluated sub-case's small results into its results/ folder (made in full
+/// beside it, then renamed into place, so a results/ folder is always complete).
+void packResults(const fs::path& sub, const SweepEntry& entry, const SweepPlan& plan) {
+    const SweepResult r = measureResult(sub);
+    const fs::path results = sub / "results", partial = sub / "results.partial";
+    fs::remove_all(partial);
+    fs::create_directories(partial / "settings");
+    const auto take = [&](const fs::path& from, const std::string& to) {
+        if (fs::exists(from))
+            fs::copy_file(from, partial / to);
+    };
+    for (const char* name : {"learningCurve.dat", "evaluation.dat", "diagnostics.dat", "policy"})
+        take(sub / "training" / name, name);
+    take(sub / "evaluation/postProcessing/forceCoeffs/summary.dat", "forceSummary.dat");
+    take(sub / "evaluation/postProcessing/forceCoeffs/spectrum/psd.dat", "psd.dat");
+    take(sub / "log.dfEval", "log.dfEval");
+    for (const char* name : {"constant/agentProperties", "constant/sensorProperties", "constant/controlProperties",
+                             "constant/transportProperties", "system/controlDict", "system/fvSchemes", "system/fvSolution"})
+        if (fs::exists(sub / name)) {
+            fs::create_directories((partial / "settings" / name).parent_path());
+            fs::copy_file(sub / name, partial / "settings" / name);
+        }
+    writeFileAtomically(partial / "result.dat",
+                        fmt::format("# probeSweep: one finished entry; meanCd, return, stdCl over the last 10 training "
+                                    "episodes, dragReduction [%] dfEval's\nname: {}\nlayout: {}\nparameter: \"{}\"\n"
+                                    "state: {}\nseed: {}\nevaluationActions: {}\nmeanCd: {:.9g}\nreturn: {:.9g}\n"
+                                    "stdCl: {:.9g}\ndragReduction: {:.9g}\n",
+                                    entry.name, entry.layout, entry.parameter, entry.state, entry.seed,
+                                    plan.evaluationActions, r.meanCd, r.meanReturn, r.stdCl, r.dragReduction));
+    fs::remove_all(results);
+    fs::rename(partial, results);
+}
+
+SweepResult readResult(const fs::path& results) {
+    const Dictionary d = Dictionary::readFile(results / "result.dat");
+    SweepResult r;
+    r.meanCd = d.get<double>("meanCd");
+    r.meanReturn = d.get<double>("return");
+    r.stdCl = d.get<double>("stdCl");
+    r.dragReduction = d.get<double>("dragReduction");
+    for (const std::string& key : d.keys())
+        d.ignore(key);
     return r;
 }
 
@@ -119,21 +266,9 @@ fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const S
     for (const auto& function : fs::directory_iterator(parent / "postProcessing"))
         if (function.is_directory() && function.path().filename() != "sensorLayout")
             linkInto(function.path(), sub / "postProcessing" / function.path().filename());
-    writeFileAtomically(sub / "constant/sensorProperties", "# written by probeSweep\n" + entry.sensorYaml + "\n");
+    writeFileAtomically(sub / "constant/sensorProperties", sensorPropertiesOf(entry));
 
-    YAML::Node agent = YAML::LoadFile((parent / "constant/agentProperties").string());
-    agent["state"]["type"] = entry.state;
-    if (entry.state == "vanilla") { // keys the vanilla state does not take
-        agent["state"].remove("history");
-        agent["state"].remove("actionScale");
-    }
-    agent["training"]["seed"] = entry.seed;
-    agent["training"]["environments"] = plan.environments;
-    if (plan.episodes > 0)
-        agent["training"]["episodes"] = plan.episodes;
-    YAML::Emitter out;
-    out << agent;
-    writeFileAtomically(sub / "constant/agentProperties", std::string("# written by probeSweep\n") + out.c_str() + "\n");
+    writeFileAtomically(sub / "constant/agentProperties", agentPropertiesOf(parent, entry, plan));
     return sub;
 }
 
@@ -188,19 +323,90 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
     return plan;
 }
 
-int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path& binDir) {
+EntryStatus entryStatus(const fs::path& caseDir, const SweepEntry& entry) {
+    if (fs::exists(resultsOf(caseDir, entry) / "result.dat"))
+        return EntryStatus::finished;
+    return fs::exists(caseDir / "sweep" / entry.name / "constant/agentProperties") ? EntryStatus::started
+                                                                                   : EntryStatus::toRun;
+}
+
+const char* toString(EntryStatus status) {
+    switch (status) {
+    case EntryStatus::finished: return "finished";
+    case EntryStatus::started: return "started";
+    case EntryStatus::toRun: break;
+    }
+    return "to run";
+}
+
+const SweepEntry& findEntry(const SweepPlan& plan, const std::string& name) {
+    std::string names;
+    for (const SweepEntry& e : plan.entries) {
+        if (e.name == name)
+            return e;
+        names += (names.empty() ? "" : ", ") + e.name;
+    }
+    throw InputError(fmt::format("no sweep entry '{}' in system/probeSweepDict; its entries are: {}", name, names));
+}
+
+std::size_t writeSweepSummary(const fs::path& caseDir, const SweepPlan& plan) {
+    std::string text = "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
+                       "dfEval's drag reduction [%]\n# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl"
+                       "\tdragReduction\n";
+    std::size_t rows = 0;
+    for (const SweepEntry& e : plan.entries) {
+        const fs::path results = resultsOf(caseDir, e);
+        if (!fs::exists(results / "result.dat"))
+            continue;
+        checkResults(caseDir, e, plan, results);
+        const SweepResult r = readResult(results);
+        text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\n", e.name, e.layout,
+                            e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn, r.stdCl,
+                            r.dragReduction);
+        ++rows;
+    }
+    writeFileAtomically(caseDir / "sweep/summary.dat", text);
+    return rows;
+}
+
+std::vector<std::string> unplannedResults(const fs::path& caseDir, const SweepPlan& plan) {
+    std::vector<std::string> names;
+    if (!fs::is_directory(caseDir / "sweep"))
+        return names;
+    for (const auto& dir : fs::directory_iterator(caseDir / "sweep")) {
+        const std::string name = dir.path().filename().string();
+        if (fs::exists(dir.path() / "results/result.dat") &&
+            std::none_of(plan.entries.begin(), plan.entries.end(), [&](const SweepEntry& e) { return e.name == name; }))
+            names.push_back(name);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const std::vector<std::size_t>& entries,
+                  const fs::path& binDir) {
     const auto [env, actuation] = readEnvironmentProperties(caseDir);
     const double initialTime = env.initialTime ? *env.initialTime : CaseDirectory(caseDir).latestTime();
     const fs::path sweepDir = caseDir / "sweep";
     fs::create_directories(sweepDir);
 
     std::vector<std::size_t> todo;
-    for (std::size_t i = 0; i < plan.entries.size(); ++i)
-        if (!fs::exists(sweepDir / plan.entries[i].name / "result.dat"))
+    for (std::size_t i : entries) {
+        const SweepEntry& e = plan.entries[i];
+        // An entry an earlier probeSweep finished before results/ folders existed: pack it now.
+        if (entryStatus(caseDir, e) != EntryStatus::finished && fs::exists(sweepDir / e.name / "result.dat"))
+            packResults(sweepDir / e.name, e, plan);
+        // Before hours of training, not after: finished and started entries must still match the sweep.
+        const EntryStatus status = entryStatus(caseDir, e);
+        if (status == EntryStatus::finished)
+            checkResults(caseDir, e, plan, resultsOf(caseDir, e));
+        else if (status == EntryStatus::started)
+            checkSettings(caseDir, e, plan, sweepDir / e.name, sweepDir / e.name);
+        if (status != EntryStatus::finished)
             todo.push_back(i);
-    log::info("probeSweep: {} entries, {} finished before, {} to run, {} at a time", plan.entries.size(),
-              plan.entries.size() - todo.size(), todo.size(), plan.parallel);
-
+    }
+    log::info("probeSweep: {} entries, {} finished before, {} to run, {} at a time", entries.size(),
+              entries.size() - todo.size(), todo.size(), plan.parallel);
     std::mutex mutex;
     std::atomic<std::size_t> next{0};
     int finished = 0;
@@ -224,21 +430,6 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path
         }
         return done > 0.0 ? formatDuration((wallTime() - start) * left / done) : std::string("-");
     };
-    const auto writeSummary = [&] { // under the mutex
-        std::string text = "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
-                           "dfEval's drag reduction [%]\n# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl"
-                           "\tdragReduction\n";
-        for (const SweepEntry& e : plan.entries) {
-            const fs::path sub = sweepDir / e.name;
-            if (!fs::exists(sub / "result.dat"))
-                continue;
-            const SweepResult r = readResult(sub);
-            text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\n", e.name, e.layout,
-                                e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn,
-                                r.stdCl, r.dragReduction);
-        }
-        writeFileAtomically(sweepDir / "summary.dat", text);
-    };
     const auto worker = [&] {
         for (std::size_t k; (k = next++) < todo.size();) {
             const SweepEntry& entry = plan.entries[todo[k]];
@@ -247,7 +438,12 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path
                 std::lock_guard lock(mutex);
                 if (!failure.empty())
                     return;
-                sub = prepareSubCase(caseDir, entry, plan, initialTime);
+                try {
+                    sub = prepareSubCase(caseDir, entry, plan, initialTime);
+                } catch (const Error& e) { // stops the other workers instead of terminating in this thread
+                    failure = e.what();
+                    return;
+                }
             }
             const bool resume = fs::exists(sub / "training/checkpoint");
             const std::string train = fmt::format("'{}' -case '{}' {} > '{}' 2>&1", (binDir / "dfTrain").string(),
@@ -264,10 +460,16 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path
                                       (sub / "log.dfEval").string());
                 return;
             }
-            writeFileAtomically(sub / "result.dat", "finished\n");
-            writeSummary();
+            SweepResult r;
+            try {
+                packResults(sub, entry, plan);
+                writeSweepSummary(caseDir, plan);
+                r = readResult(sub / "results");
+            } catch (const Error& e) {
+                failure = e.what();
+                return;
+            }
             ++finished;
-            const SweepResult r = readResult(sub);
             log::info("[{}/{}] {}: drag reduction {:.2f} %, last-10 mean Cd {:.4f}, std Cl {:.3f} ({}{})  ETA {}",
                       finished, todo.size(), entry.name, r.dragReduction, r.meanCd, r.stdCl,
                       formatDuration(wallTime() - t0), resume ? ", resumed" : "", eta());
@@ -278,10 +480,7 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const fs::path
         workers.emplace_back(worker);
     for (std::thread& w : workers)
         w.join();
-    {
-        std::lock_guard lock(mutex);
-        writeSummary();
-    }
+    writeSweepSummary(caseDir, plan);
     if (!failure.empty())
         throw Error(failure);
     log::info("summary: {}", (sweepDir / "summary.dat").string());

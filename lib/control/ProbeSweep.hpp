@@ -17,10 +17,23 @@
 // Every entry becomes a sub-case <case>/sweep/<name>/ that shares the parent's mesh, stored
 // uncontrolled state and its force history (symbolic links, not copies) and has its own
 // constant/sensorProperties and agentProperties.  Each is trained by dfTrain and evaluated by
-// dfEval (their logs in the sub-case); a finished entry leaves `result.dat` and is skipped when
-// the sweep runs again, an interrupted one resumes from its checkpoint.  sweep/summary.dat holds a
-// row per finished entry: name, layout, parameter, state, seed, and over the last 10 training
-// episodes the mean C_D, return and std C_L, then dfEval's drag reduction [%].
+// dfEval (their logs in the sub-case); an interrupted one resumes from its checkpoint.  A finished
+// entry packs its results into <case>/sweep/<name>/results/, small files that can be copied or
+// committed on their own:
+//
+//   result.dat          the entry (name, layout, parameter, state, seed, episodes, evaluationActions) and
+//                       over the last 10 training episodes meanCd, return, stdCl; dfEval's dragReduction
+//   learningCurve.dat, evaluation.dat, diagnostics.dat, policy      from training/
+//   forceSummary.dat, psd.dat, log.dfEval                           from dfEval's evaluation/
+//   settings/           the constant/ and system/ dictionaries the entry ran with
+//
+// An entry with results/result.dat is finished and skipped.  sweep/summary.dat holds a row per
+// finished entry (name, layout, parameter, state, seed, meanCd, return, stdCl, dragReduction), read
+// from the results folders only; an entry whose settings differ from what the sweep would give it
+// now is refused (the file and key named), so one summary never mixes two setups.
+//
+// Entries can run anywhere (probeSweep -entry NAME on another machine or as a job-array task) and be
+// collected: copy their results/ folders back to <case>/sweep/<name>/results/ and run -collect.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,7 +43,7 @@
 namespace dfdrl {
 
 struct SweepEntry {
-    std::string name;        // e.g. L_III-theta150-dynamicFeature-seed0
+    std::string name;        // e.g. L_III-theta150-DF-seed0
     std::string layout;      // L_I, L_II, L_III, points
     std::string parameter;   // "theta 150", "N 4", or ""
     std::string sensorYaml;  // constant/sensorProperties of the sub-case
@@ -55,7 +68,24 @@ struct SweepResult {
     double dragReduction = 0;                    // dfEval's [%]
 };
 
-/// Runs the sweep with the dfTrain/dfEval binaries in `binDir`; returns the entries run now.
-int runProbeSweep(const std::filesystem::path& caseDir, const SweepPlan& plan, const std::filesystem::path& binDir);
+/// Where an entry stands in `caseDir`: finished (results/result.dat), started (its sub-case exists), or not.
+enum class EntryStatus { toRun, started, finished };
+EntryStatus entryStatus(const std::filesystem::path& caseDir, const SweepEntry& entry);
+const char* toString(EntryStatus status);
+
+/// The entry called `name`; InputError listing the plan's names if there is none.
+const SweepEntry& findEntry(const SweepPlan& plan, const std::string& name);
+
+/// Runs the given entries of the plan (indices; the unfinished ones, `plan.parallel` at a time) with the
+/// dfTrain/dfEval binaries in `binDir`, then writes sweep/summary.dat; returns the entries run now.
+int runProbeSweep(const std::filesystem::path& caseDir, const SweepPlan& plan, const std::vector<std::size_t>& entries,
+                  const std::filesystem::path& binDir);
+
+/// Writes sweep/summary.dat from the finished entries' results folders (refusing, with an InputError naming
+/// the entry, file and key, any whose settings differ from the plan's); returns the entries tabulated.
+std::size_t writeSweepSummary(const std::filesystem::path& caseDir, const SweepPlan& plan);
+
+/// The folders of sweep/ with results that are no entry of the plan (a changed dictionary, a stray copy).
+std::vector<std::string> unplannedResults(const std::filesystem::path& caseDir, const SweepPlan& plan);
 
 } // namespace dfdrl

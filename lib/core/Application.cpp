@@ -42,6 +42,7 @@ void printUsage(const std::string& name, const std::string& description, const s
     std::printf("  %-22s %s\n", "-case DIR", "case folder (default: the current folder)");
     for (const auto& o : options)
         std::printf("  %-22s %s\n", (o.takesValue ? "-" + o.name + " VALUE" : "-" + o.name).c_str(), o.help.c_str());
+    std::printf("  %-22s %s\n", "-noBanner", "no banner before the output (for scripts that read it)");
     std::printf("  %-22s %s\n", "-help", "print this and exit");
 }
 
@@ -51,6 +52,7 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
                    const std::vector<ApplicationOption>& options,
                    const std::function<int(const ApplicationArgs&)>& body) {
     ApplicationArgs args;
+    bool banner = true;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a.rfind("--", 0) == 0)
@@ -58,6 +60,10 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
         if (a == "-help" || a == "-h") {
             printUsage(name, description, options);
             return 0;
+        }
+        if (a == "-noBanner") {
+            banner = false;
+            continue;
         }
         if (a == "-case") {
             if (i + 1 >= argc) {
@@ -86,10 +92,12 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
             return 2;
         }
     }
-    log::info("/*---------------------------------------------------------------------------*\\");
-    log::info("  dfdrl {:<20} deep RL for active flow control", name);
-    log::info("  Case : {}", std::filesystem::absolute(args.caseDir).lexically_normal().string());
-    log::info("\\*---------------------------------------------------------------------------*/");
+    if (banner) {
+        log::info("/*---------------------------------------------------------------------------*\\");
+        log::info("  dfdrl {:<20} deep RL for active flow control", name);
+        log::info("  Case : {}", std::filesystem::absolute(args.caseDir).lexically_normal().string());
+        log::info("\\*---------------------------------------------------------------------------*/");
+    }
     try {
         return body(args);
     } catch (const Error& e) {

@@ -1,5 +1,5 @@
 // probeSweep: a reduced sweep end to end, re-runs that skip finished entries and resume the
-// others, and errors that name the sweep dictionary's line.
+// others, entries run apart and collected, and errors that name the sweep dictionary's line.
 #include <gtest/gtest.h>
 
 #include "PlantCase.hpp"
@@ -19,8 +19,8 @@ fs::path sweepCase(const std::string& name, const std::string& sweep) {
     return dir;
 }
 
-RunResult probeSweep(const fs::path& dir) {
-    return run((binDir / "probeSweep").string() + " -case " + dir.string());
+RunResult probeSweep(const fs::path& dir, const std::string& options = "") {
+    return run((binDir / "probeSweep").string() + " -case " + dir.string() + " " + options);
 }
 
 std::size_t summaryRows(const fs::path& dir) {
@@ -50,15 +50,81 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
     EXPECT_TRUE(fs::is_symlink(sub / "4"));
     EXPECT_NE(readFile(sub / "constant/sensorProperties").find("150"), std::string::npos);
     EXPECT_NE(readFile(sub / "log.dfTrain").find("vanilla"), std::string::npos);
+    // Its results folder is complete on its own: numbers, curves, policy, dfEval's summary, settings.
+    for (const char* file : {"result.dat", "learningCurve.dat", "policy", "forceSummary.dat", "psd.dat", "log.dfEval",
+                             "settings/constant/agentProperties", "settings/constant/sensorProperties",
+                             "settings/system/controlDict"})
+        EXPECT_TRUE(fs::exists(sub / "results" / file)) << file;
+    EXPECT_NE(readFile(sub / "results/result.dat").find("state: vanilla"), std::string::npos);
 
     // A second run has nothing to do; an entry without its result resumes from its checkpoint.
     r = probeSweep(dir);
     EXPECT_NE(r.output.find("4 finished before, 0 to run"), std::string::npos) << r.output;
-    fs::remove(sub / "result.dat");
+    fs::remove_all(sub / "results");
     r = probeSweep(dir);
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("resumed"), std::string::npos) << r.output;
     EXPECT_EQ(summaryRows(dir), 4u);
+}
+
+TEST(ProbeSweep, EntriesRunApartAndCollectedGiveTheLocalSweepsSummary) {
+    const char* sweep = "layouts:\n  - {layout: L_III, theta: [60, 150]}\nparallel: 2\nevaluationActions: 3\n";
+    const fs::path local = sweepCase("local", sweep);
+    const fs::path first = sweepCase("first", sweep), second = sweepCase("second", sweep);
+    const fs::path collected = sweepCase("collected", sweep);
+
+    RunResult r = probeSweep(first, "-list -noBanner");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output, "1\tL_III-theta60-DF-seed5\tto run\n2\tL_III-theta150-DF-seed5\tto run\n");
+
+    r = probeSweep(local);
+    ASSERT_EQ(r.status, 0) << r.output;
+    // Each entry in its own copy of the case (two machines): the first as machine 1 of 2 of
+    // etc/slurm/probeSweepHosts.sh (which runs -entry 1), the other by name.
+    r = run("PATH=" + binDir.string() + ":$PATH " + (fs::path(DFDRL_SOURCE_DIR) / "etc/slurm/probeSweepHosts.sh").string() +
+            " " + first.string() + " 1 2");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("L_III-theta60-DF-seed5"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("L_III-theta150-DF-seed5"), std::string::npos) << r.output;
+    r = probeSweep(second, "-entry L_III-theta150-DF-seed5");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(probeSweep(second, "-list -noBanner").output,
+              "1\tL_III-theta60-DF-seed5\tto run\n2\tL_III-theta150-DF-seed5\tfinished\n");
+
+    r = probeSweep(collected, "-collect");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("missing: L_III-theta60-DF-seed5"), std::string::npos) << r.output;
+    EXPECT_EQ(summaryRows(collected), 0u);
+    for (const auto& [from, entry] : {std::pair{first, "L_III-theta60-DF-seed5"}, {second, "L_III-theta150-DF-seed5"}}) {
+        fs::create_directories(collected / "sweep" / entry);
+        fs::copy(from / "sweep" / entry / "results", collected / "sweep" / entry / "results", fs::copy_options::recursive);
+    }
+    r = probeSweep(collected, "-collect");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(readFile(collected / "sweep/summary.dat"), readFile(local / "sweep/summary.dat"));
+    EXPECT_EQ(summaryRows(collected), 2u);
+
+    // Results that ran with other settings than the sweep's are refused, naming the entry, file and key.
+    substituteInFile(collected / "constant/agentProperties", "batchSize: 4", "batchSize: 8");
+    r = probeSweep(collected, "-collect");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("L_III-theta60-DF-seed5"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("agentProperties"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("sac.batchSize: 4 against 8"), std::string::npos) << r.output;
+    // ... and so is a local run over them, before it trains anything.
+    r = probeSweep(collected);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("sac.batchSize"), std::string::npos) << r.output;
+
+    r = probeSweep(collected, "-entry L_III-theta90-DF-seed5");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("its entries are: L_III-theta60-DF-seed5, L_III-theta150-DF-seed5"), std::string::npos)
+        << r.output;
+    r = probeSweep(collected, "-entry 3");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("entries 1 to 2"), std::string::npos) << r.output;
+    for (const fs::path& d : {local, first, second, collected})
+        fs::remove_all(d);
 }
 
 TEST(ProbeSweep, BadSweepsNameTheDictionaryLine) {

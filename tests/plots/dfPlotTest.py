@@ -149,6 +149,12 @@ class DfPlotTest(unittest.TestCase):
     def test_sweepAgainstThetaAndN(self):
         self.plots("sweep", fixtures.sweepCase(self.dir), size=(1650, 1950))
 
+    def test_collectedSweepFromResultsFolders(self):
+        # entries run elsewhere and copied back: only their results/ folders, no training/ or constant/
+        case = fixtures.sweepCase(self.dir, collected=True)
+        self.plots("sweep", case, size=(1650, 1950))
+        self.plots("learning", case, size=(1200, 1350))
+
     def test_vorticityOnAMeshWithAnObstacle(self):
         case = fixtures.boxCase(self.dir)
         self.plots("vorticity", case, "-range", "30")

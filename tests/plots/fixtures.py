@@ -127,11 +127,13 @@ def trainingCase(root, name="trained"):
     return case
 
 
-def sweepCase(root):
+def sweepCase(root, collected=False):
     """A probeSweep case: sweep/<entry>/training/learningCurve.dat and sweep/summary.dat, L_III at three
     θ and L_II at two N (N 8 listed as '-', its N in the entry's sensorProperties, in the flow style
-    probeSweep writes), DF and vanilla, three seeds each."""
-    case = os.path.join(root, "sweepCase")
+    probeSweep writes), DF and vanilla, three seeds each. collected: the entries hold only their
+    results/ folders (learning curves, settings/constant/sensorProperties), as probeSweep -collect finds
+    them when they were run elsewhere."""
+    case = os.path.join(root, "collectedSweepCase" if collected else "sweepCase")
     rows = ["# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then dfEval's drag "
             "reduction [%]", "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"]
     layouts = [("L_III", f"theta {th}", f"-theta{th}") for th in (0, 90, 180)] + [("L_II", "N 4", "-N4"), ("L_II", "-", "")]
@@ -139,13 +141,14 @@ def sweepCase(root):
         for state, tag, gain in (("dynamicFeature", "DF", 15), ("vanilla", "vanilla", 8)):
             for seed in range(3):
                 name = f"{layout}{suffix}-{tag}-seed{seed}"
-                curve = os.path.join(case, "sweep", name, "training", "learningCurve.dat")
+                curve = os.path.join(case, "sweep", name, "results" if collected else "training", "learningCurve.dat")
                 learningCurve(curve, 30, hash((name, seed)) % 1000, gain + seed)
                 if tag == "DF":  # the newer trainings: with evaluations and diagnostics
                     evaluationCurve(os.path.join(os.path.dirname(curve), "evaluation.dat"), 30, 5, seed, gain + seed)
                     diagnostics(os.path.join(os.path.dirname(curve), "diagnostics.dat"), 30, seed)
                 if parameter == "-":
-                    write(os.path.join(case, "sweep", name, "constant", "sensorProperties"), "# written by probeSweep\n{layout: L_II, N: 8}\n")
+                    write(os.path.join(case, "sweep", name, *(("results", "settings") if collected else ()), "constant",
+                                       "sensorProperties"), "# written by probeSweep\n{layout: L_II, N: 8}\n")
                 ret = gain + seed - 3 * (parameter == "theta 0")
                 cd = CD_BASELINE - 0.012 * (ret + 15) / 2
                 rows.append(f"{name}\t{layout}\t{parameter}\t{state}\t{seed}\t{cd:.6g}\t{ret:.6g}\t{0.9 - 0.01 * ret:.6g}"

@@ -341,13 +341,22 @@ def learningCurveSources(spec):
     if os.path.isfile(single):
         return [(label or SEED_SUFFIX.sub("", os.path.basename(os.path.abspath(path))), single, path)]
     sweep = path if os.path.basename(os.path.normpath(path)) == "sweep" else os.path.join(path, "sweep")
-    entries = sorted(glob.glob(os.path.join(sweep, "*", "training", "learningCurve.dat")))
-    if entries:
-        return [(label or SEED_SUFFIX.sub("", os.path.basename(os.path.dirname(os.path.dirname(e)))), e,
-                 os.path.dirname(os.path.dirname(e))) for e in entries]
+    sources = []
+    for entry in sorted(glob.glob(os.path.join(sweep, "*", ""))):
+        entry = os.path.normpath(entry)
+        name = label or SEED_SUFFIX.sub("", os.path.basename(entry))
+        training = os.path.join(entry, "training", "learningCurve.dat")
+        results = os.path.join(entry, "results", "learningCurve.dat")  # an entry collected from elsewhere
+        if os.path.isfile(training):
+            sources.append((name, training, entry))
+        elif os.path.isfile(results):
+            sources.append((name, results, None))
+    if sources:
+        return sources
     if not os.path.exists(path):
         raise PlotError(f"{path}: no such file or folder")
-    raise PlotError(f"{single}: no such file (and no {os.path.join(sweep, '*', 'training', 'learningCurve.dat')})")
+    raise PlotError(f"{single}: no such file (and no sweep/*/training/ or sweep/*/results/learningCurve.dat "
+                    f"in {path})")
 
 
 def movingAverage(x, n):
@@ -903,13 +912,18 @@ def sweepParameter(summaryPath, name, layout, parameter):
     m = re.match(rf"{key}\s+([-+0-9.eE]+)$", parameter)
     if m:
         return float(m.group(1))
-    props = os.path.join(os.path.dirname(summaryPath), name, "constant", "sensorProperties")
-    try:
-        with open(props, encoding="utf-8") as f:
-            # block style (`N: 4`) or the flow style probeSweep writes (`{layout: L_II, N: 4}`)
-            m = re.search(rf"(?:^|[{{,])\s*{key}\s*:\s*([-+0-9.eE]+)", f.read(), re.M)
-    except OSError:
-        m = None
+    entry = os.path.join(os.path.dirname(summaryPath), name)
+    m = None
+    # the sub-case's, or the one its results folder records (an entry collected from elsewhere)
+    for props in (os.path.join(entry, "constant", "sensorProperties"),
+                  os.path.join(entry, "results", "settings", "constant", "sensorProperties")):
+        try:
+            with open(props, encoding="utf-8") as f:
+                # block style (`N: 4`) or the flow style probeSweep writes (`{layout: L_II, N: 4}`)
+                m = re.search(rf"(?:^|[{{,])\s*{key}\s*:\s*([-+0-9.eE]+)", f.read(), re.M)
+            break
+        except OSError:
+            continue
     return float(m.group(1)) if m else None
 
 
@@ -1383,8 +1397,9 @@ def plotAll(args):
     hasMesh = os.path.isfile(j("constant", "polyMesh", "faces"))
     plan = [
         ("learning", os.path.isfile(j("training", "learningCurve.dat"))
-         or bool(glob.glob(j("sweep", "*", "training", "learningCurve.dat"))),
-         "no training/learningCurve.dat and no sweep/*/training/learningCurve.dat", {}),
+         or bool(glob.glob(j("sweep", "*", "training", "learningCurve.dat")))
+         or bool(glob.glob(j("sweep", "*", "results", "learningCurve.dat"))),
+         "no training/learningCurve.dat and no sweep/*/training/ or sweep/*/results/learningCurve.dat", {}),
         ("forces", hasHistory or hasEvaluation, "no postProcessing/forceCoeffs history", {}),
         ("psd", hasHistory or os.path.isfile(j("evaluation", "postProcessing", "forceCoeffs", "spectrum", "psd.dat")),
          "no force history and no evaluation spectrum", {}),
