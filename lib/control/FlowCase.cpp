@@ -133,6 +133,9 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
         if (hasConvection)
             flow_->setOldConvection(
                 readCellField(timeDir / "convectionU_0", "convectionU_0", *mesh_, 3, convectionDims));
+        if (std::filesystem::exists(timeDir / "pressureIncrement"))
+            flow_->setPressureIncrement(readCellField(timeDir / "pressureIncrement", "pressureIncrement", *mesh_, 1,
+                                                      kinematicPressureDimensions));
     } else {
         flow_->initialiseFluxes();
     }
@@ -197,6 +200,9 @@ void FlowCase::writeTime() const {
         writeFaceFlux(*mesh_, std::as_const(*flow_).phi(), partial / "phi", name);
         writeCellField(*mesh_, "convectionU_0", flow_->oldConvection(), convectionDims, partial / "convectionU_0",
                        name);
+        if (flow_->hasPressureIncrement() && flow_->settings().nNonOrthogonalCorrectors > 0)
+            writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(), kinematicPressureDimensions,
+                           partial / "pressureIncrement", name);
     } catch (const IOError&) { // a full disk: leave no half-written folder behind
         std::error_code ignored;
         std::filesystem::remove_all(partial, ignored);

@@ -89,7 +89,39 @@ void IncompressibleFlow::evaluateVelocityBoundary() {
         U_.evaluateBoundary();
 }
 
-void IncompressibleFlow::evaluatePressureBoundary() { gradientP_->evaluate(p_, gradP_); }
+void IncompressibleFlow::evaluatePressureBoundary() {
+    gradientP_->evaluate(p_, gradP_);
+    updatePressureForce();
+}
+
+void IncompressibleFlow::faceNormalGradient(const VolField& q, const CellGradients* grad, Eigen::VectorXd& G) const {
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const Label nI = mesh_.nInternalFaces();
+    const auto& a = geo_.deltaCoeffs();
+    const auto& k = geo_.nonOrthCorrection();
+    const Eigen::MatrixXd& qc = q.cells();
+    const Eigen::MatrixXd& qb = q.boundary();
+    G.setZero(mesh_.nFaces()); // 0 where the velocity is prescribed: the flux is final there
+    for (Label f = 0; f < nI; ++f)
+        G[f] = a[f] * (qc(nei[f], 0) - qc(own[f], 0)) + (grad ? nonOrthFlux(f, *grad, 0) : 0.0);
+    for (const auto& b : geo_.activeBoundaryFaces())
+        if (pressureFixedPatch_[b.patch]) {
+            const Label f = b.face, P = own[f];
+            G[f] = a[f] * (qb(f - nI, 0) - qc(P, 0));
+            if (grad)
+                for (int c : components_)
+                    G[f] += k[f][c] * (*grad)(P, c);
+        }
+}
+
+void IncompressibleFlow::updatePressureForce() {
+    faceNormalGradient(p_, geo_.isOrthogonal() ? nullptr : &gradP_, pressureFaceGradient_);
+    if (settings_.fluxInterpolation == "consistent")
+        reconstruction_.reconstruct(pressureFaceGradient_, pressureForce_);
+    else
+        pressureForce_ = gradP_;
+}
 
 void IncompressibleFlow::buildMatrices() {
     const Label n = mesh_.nCells();
@@ -193,6 +225,13 @@ void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
         throw Error("setOldConvection: wrong size");
     convOld_ = convOld;
     haveOld_ = true;
+}
+
+void IncompressibleFlow::setPressureIncrement(const Eigen::MatrixXd& dp) {
+    if (dp.rows() != mesh_.nCells() || dp.cols() != 1)
+        throw Error("setPressureIncrement: wrong size");
+    dp_.cells() = dp;
+    previousIncrement_ = true;
 }
 
 template <bool upwind, int NC>
@@ -310,7 +349,7 @@ void IncompressibleFlow::predictVelocity() {
         for (Label P = 0; P < n; ++P)
             for (int c : components_)
                 rhsU_(P, c) += V[P] / dt * U_.cells()(P, c) - c0 * conv_(P, c) - c1 * convOld_(P, c) -
-                               V[P] * gradP_(P, c);
+                               V[P] * pressureForce_(P, c);
     }
 
     // Boundary values at tⁿ⁺¹ enter the implicit half.
@@ -350,12 +389,7 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
     const Label nI = mesh_.nInternalFaces();
     const auto& S = mesh_.faceAreas();
     const auto& w = geo_.weights();
-    const auto& a = geo_.deltaCoeffs();
-    const auto& Cc = mesh_.cellCentres();
-    const auto& Cf = mesh_.faceCentres();
     const double dt = settings_.deltaT;
-    const Eigen::MatrixXd& p = p_.cells();
-    const Eigen::MatrixXd& pb = p_.boundary();
 
     // u* on the boundary; where it is extrapolated off the face normal, along t with ∇uⁿ for ∇u*
     // (they differ by O(Δt) in a term of O(h)): copying u*_P instead puts an O(h) error into the
@@ -382,18 +416,16 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
         updateCellTimeScales();
     const double memory = withMemory ? 1.0 : 0.0;
     const double* tauCell = cellTimeScale_.data();
-    const double* gradP = gradP_.data(); // row-major, 3 per cell
+    const double* force = pressureForce_.data(); // row-major, 3 per cell
     accumulateFaceSums<1>(mesh_, {divStar_.data()}, {-1.0}, [&](Label f, Label P, Label N, double* v) {
         const double wf = w[f];
         const Vector& Sf = S[f];
-        const Vector& xP = Cc[P];
-        const Vector& xN = Cc[N];
-        double uS = 0.0, uSOld = 0.0, gd = 0.0;
+        double uS = 0.0, uSOld = 0.0, gS = 0.0;
         for (int i = 0; i < nc; ++i) {
             const int k = comps[i];
             uS += (wf * uStar[i][P] + (1.0 - wf) * uStar[i][N]) * Sf[k];
             uSOld += (wf * uOld[i][P] + (1.0 - wf) * uOld[i][N]) * Sf[k];
-            gd += (wf * gradP[3 * P + k] + (1.0 - wf) * gradP[3 * N + k]) * (xN[k] - xP[k]);
+            gS += (wf * force[3 * P + k] + (1.0 - wf) * force[3 * N + k]) * Sf[k];
         }
         // The memory relaxes as dm/dt = RC − m/τ, by the trapezoidal rule (second order in time):
         // m ← c m + D RC,  c = (2τ − Δt)/(2τ + Δt),  D = 2τΔt/(2τ + Δt);  steady m = D RC/(1 − c) = τ RC.
@@ -403,7 +435,7 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
             c = memory * (tau2 - dt) * inv;
             D = tau2 * dt * inv;
         }
-        phiStar_[f] = v[0] = uS + c * (phi_[f] - uSOld) + D * a[f] * (gd - (p(N, 0) - p(P, 0)));
+        phiStar_[f] = v[0] = uS + c * (phi_[f] - uSOld) + D * (gS - pressureFaceGradient_[f]);
     });
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
@@ -411,13 +443,12 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
         for (int c : components_)
             uS += UstarB_(f - nI, c) * S[f][c];
         if (pressureFixedPatch_[b.patch]) {
-            const Vector d = Cf[f] - Cc[P];
-            double gd = 0.0;
+            double gS = 0.0;
             for (int k : components_)
-                gd += gradP_(P, k) * d[k];
+                gS += pressureForce_(P, k) * S[f][k];
             // No memory on boundary faces (as OpenFOAM's ddtCorr): it spoils skewed outlets (prisms); the
             // Δt here reaches the steady state only through RC at the outlet, zero where p is linear there.
-            phiStar_[f] = uS + dt * a[f] * (gd - (pb(f - nI, 0) - p(P, 0)));
+            phiStar_[f] = uS + dt * (gS - pressureFaceGradient_[f]);
         } else {
             phiStar_[f] = uS; // velocity prescribed: the flux is final
         }
@@ -426,31 +457,45 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
         divStar_[own[b.face]] += phiStar_[b.face];
 }
 
-void IncompressibleFlow::solvePressureCorrection() {
-    ScopedTimer t(timers_["pressure solve"]);
-    const double dt = settings_.deltaT;
+void IncompressibleFlow::addNonOrthogonalPart(Eigen::VectorXd& rhs, const CellGradients& grad) const {
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const auto& k = geo_.nonOrthCorrection();
+    for (const Label f : geo_.nonOrthogonalFaces()) {
+        const double kg = nonOrthFlux(f, grad, 0);
+        rhs[own[f]] += kg;
+        rhs[nei[f]] -= kg;
+    }
+    for (const auto& b : geo_.activeBoundaryFaces())
+        if (pressureFixedPatch_[b.patch])
+            for (int c : components_)
+                rhs[own[b.face]] += k[b.face][c] * grad(own[b.face], c);
+}
+
+void IncompressibleFlow::solvePressureCorrection(bool predictNonOrthogonal) {
+    ScopedTimer t(timers_["pressure solve"]);
+    const double dt = settings_.deltaT;
     const int nCorr = geo_.isOrthogonal() ? 0 : settings_.nNonOrthogonalCorrectors;
 
     // A δp = −∇·φ*/Δt, the compact part first; then each corrector adds Σ_f k_f·(∇δp)_f of the
-    // latest δp (deferred correction of the non-orthogonal part).
+    // latest δp (deferred correction of the non-orthogonal part).  With correctors (consistent
+    // fluxes) the first solve starts from the previous step's δp (still in dp_) instead of none:
+    // the k_f·∇δp the fluxes end with is then O(Δt²) from the converged one, and the run second order
+    // in time; without correctors it lags by a step (first order).  Without correctors that start is
+    // unstable on gridII's 42° faces (the deferred correction converges there with alternating sign).
+    const bool predict = predictNonOrthogonal && previousIncrement_ && nCorr > 0 &&
+                         settings_.fluxInterpolation == "consistent";
     rhsP_ = -divStar_ / dt;
+    if (predict) {
+        gradientDp_->evaluate(dp_, gradDp_);
+        addNonOrthogonalPart(rhsP_, gradDp_);
+    }
     pressureSolver_->solve(rhsP_, dp_.cells());
-    correctedNonOrth_ = nCorr > 0;
+    correctedNonOrth_ = predict || nCorr > 0;
     for (int corr = 0; corr < nCorr; ++corr) {
         gradientDp_->evaluate(dp_, gradDp_);
         rhsP_ = -divStar_ / dt;
-        for (const Label f : geo_.nonOrthogonalFaces()) {
-            const double kg = nonOrthFlux(f, gradDp_, 0);
-            rhsP_[own[f]] += kg;
-            rhsP_[nei[f]] -= kg;
-        }
-        for (const auto& b : geo_.activeBoundaryFaces())
-            if (pressureFixedPatch_[b.patch])
-                for (int c : components_)
-                    rhsP_[own[b.face]] += k[b.face][c] * gradDp_(own[b.face], c);
+        addNonOrthogonalPart(rhsP_, gradDp_);
         pressureSolver_->solve(rhsP_, dp_.cells());
     }
 }
@@ -461,21 +506,17 @@ void IncompressibleFlow::correct(bool updatePressure) {
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
-    const auto& a = geo_.deltaCoeffs();
-    const auto& k = geo_.nonOrthCorrection();
     const Eigen::MatrixXd& dp = dp_.cells();
-    const Eigen::MatrixXd& dpb = dp_.boundary();
-    const bool nonOrth = correctedNonOrth_; // with exactly the k_f·∇δp of the last solve
 
     dp_.evaluateBoundary();
-    // G_f, the new fluxes, and per cell Σ|φ| and Σφ for checkDivergence() in the same pass.
+    // G_f with exactly the k_f·∇δp of the last solve; the new fluxes, and per cell Σ|φ| and Σφ for
+    // checkDivergence() in the same pass.
+    faceNormalGradient(dp_, correctedNonOrth_ ? &gradDp_ : nullptr, faceCorrection_);
     sumAbsPhi_.setZero(mesh_.nCells());
     netPhi_.setZero(mesh_.nCells());
     for (Label f = 0; f < nI; ++f) {
         const Label P = own[f], N = nei[f];
-        const double G = a[f] * (dp(N, 0) - dp(P, 0)) + (nonOrth ? nonOrthFlux(f, gradDp_, 0) : 0.0);
-        faceCorrection_[f] = G;
-        phi_[f] = phiStar_[f] - dt * G;
+        phi_[f] = phiStar_[f] - dt * faceCorrection_[f];
         const double absPhi = std::abs(phi_[f]);
         sumAbsPhi_[P] += absPhi;
         sumAbsPhi_[N] += absPhi;
@@ -484,15 +525,7 @@ void IncompressibleFlow::correct(bool updatePressure) {
     }
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
-        double G = 0.0; // the velocity is prescribed: the flux is final
-        if (pressureFixedPatch_[b.patch]) {
-            G = a[f] * (dpb(f - nI, 0) - dp(P, 0));
-            if (nonOrth)
-                for (int c : components_)
-                    G += k[f][c] * gradDp_(P, c);
-        }
-        faceCorrection_[f] = G;
-        phi_[f] = phiStar_[f] - dt * G;
+        phi_[f] = phiStar_[f] - dt * faceCorrection_[f];
         sumAbsPhi_[P] += std::abs(phi_[f]);
         netPhi_[P] += phi_[f];
     }
@@ -565,8 +598,9 @@ void IncompressibleFlow::checkDivergence() {
 const StepReport& IncompressibleFlow::advance() {
     predictVelocity();
     computePredictedFluxes(true);
-    solvePressureCorrection();
+    solvePressureCorrection(true);
     correct(true);
+    previousIncrement_ = true;
     convOld_.swap(conv_); // conv_ is recomputed from scratch next step
     haveOld_ = true;
     time_ += settings_.deltaT;
@@ -583,22 +617,25 @@ void IncompressibleFlow::initialiseFluxes() {
     evaluateVelocityBoundary(); // U may have been set since setTime
     Ustar_ = U_.cells();
     gradP_.setZero(mesh_.nCells(), 3); // project without pressure smoothing
+    pressureForce_.setZero(mesh_.nCells(), 3);
+    pressureFaceGradient_.setZero(mesh_.nFaces());
     const Eigen::MatrixXd pSave = p_.cells();
     p_.cells().setZero();
     p_.boundary().setZero();
     const double t0 = time_;
     time_ -= settings_.deltaT; // correct() evaluates conditions at time_ + Δt
     computePredictedFluxes(false);
-    solvePressureCorrection();
+    solvePressureCorrection(false);
     correct(false);
+    previousIncrement_ = false; // that δp projected a field, it is no pressure increment
     time_ = t0;
     p_.cells() = pSave;
     evaluatePressureBoundary(); // its boundary values and gradP_, zeroed for the projection
 }
 
 FlowState IncompressibleFlow::saveState() const {
-    return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), phi_, convOld_, haveOld_, gradU_, gradP_,
-                     time_,      timeIndex_};
+    return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), phi_,       convOld_,  haveOld_,
+                     gradU_,     gradP_,       dp_.cells(), previousIncrement_, time_, timeIndex_};
 }
 
 void IncompressibleFlow::restoreState(const FlowState& s) {
@@ -613,6 +650,10 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
     haveOld_ = s.haveOld;
     gradU_ = s.gradU;
     gradP_ = s.gradP;
+    updatePressureForce();
+    previousIncrement_ = s.havePressureIncrement && s.pressureIncrement.rows() == mesh_.nCells();
+    if (previousIncrement_)
+        dp_.cells() = s.pressureIncrement;
     time_ = s.time;
     timeIndex_ = s.timeIndex;
     fluxSumsCurrent_ = false;

@@ -3,28 +3,35 @@
 //     ∂u/∂t + ∇·(u u) = −∇p + ν ∇²u,    ∇·u = 0.
 //
 // Time splitting: incremental pressure correction (van Kan 1986), second order in time:
-//   predict  (u* − uⁿ)/Δt + [3/2 C(uⁿ) − 1/2 C(uⁿ⁻¹)] = −∇pⁿ⁻½ + ν/2 ∇²(u* + uⁿ)
-//            (Adams–Bashforth convection, Crank–Nicolson diffusion)
+//   predict  (u* − uⁿ)/Δt + [3/2 C(uⁿ) − 1/2 C(uⁿ⁻¹)] = −R(G(pⁿ⁻½)) + ν/2 ∇²(u* + uⁿ)
+//            (Adams–Bashforth convection, Crank–Nicolson diffusion; the cells' pressure gradient is the
+//            reconstruction R of the face gradients G_f(p) = a_f (p_N − p_P) + k_f·(∇p)_f the fluxes feel)
 //   project  face fluxes φ* of u* with Rhie–Chow pressure smoothing, then
 //            ∇·(Δt ∇δp) = ∇·φ*,   φⁿ⁺¹ = φ* − Δt G_f,   G_f = (∇δp)_f·S,
 //            uⁿ⁺¹ = u* − Δt R(G)   (R: the cell vector of the face values, FluxReconstruction)
 //   correct  pⁿ⁺½ = pⁿ⁻½ + δp
 //
 // Face fluxes that do not depend on Δt in a steady state ("consistent", the default), on internal faces:
-//     φ* = ū*_f·S + c_f (φⁿ − ūⁿ_f·S) + D_f RC_f(pⁿ⁻½),   RC_f(p) = a_f [ (∇p)‾_f·d − (p_N − p_P) ],
+//     φ* = ū*_f·S + c_f (φⁿ − ūⁿ_f·S) + D_f RC_f(pⁿ⁻½),   RC_f(p) = R(G(p))‾_f·S − G_f(p),
 //     c_f = (2τ_f − Δt)/(2τ_f + Δt),  D_f = 2τ_f Δt/(2τ_f + Δt),  τ_P = V_P / (Σ_f ν a_f + ½ Σ_f |φⁿ_f|):
 // the face flux keeps its memory m = φ − ū_f·S (Choi 1999; OpenFOAM's ddtCorr), which relaxes towards τ RC
 // over the cell's own time scale τ (dm/dt = RC − m/τ, trapezoidal rule).  In a steady state (δp = 0,
 // u* = uⁿ, φⁿ⁺¹ = φⁿ) m = τ RC: the pressure smoothing has no Δt in it, so neither has the solution.  For
 // Δt ≪ τ, D → Δt (the smoothing of the former scheme), and the flux the cell correction misses
-// (G − R(G)‾·S) is carried over instead of lost.  Boundary faces keep c = 0, D = Δt.
-// "timeStepScaled" is the former φ* = ū*_f·S + Δt RC_f(pⁿ⁻½) everywhere, whose steady state moves with Δt.
+// (G − R(G)‾·S) is carried over instead of lost.  Boundary faces keep c = 0, D = Δt.  Because the cells
+// feel R(G(p)) and the correction R(G(δp)), that carried flux and RC are one operator, RC(pⁿ⁻½) + RC(δp) =
+// RC(pⁿ⁺½), so the memory relaxes towards the pressure of the half step (with ∇p in the cells instead,
+// the carried part decays with τ and leaves an O(τ Δt) error: first order in time on non-orthogonal cells).
+// "timeStepScaled" is the former φ* = ū*_f·S + Δt RC_f(pⁿ⁻½) everywhere, with the cells' least-squares
+// ∇p for R(G(p)), whose steady state moves with Δt.
 // On a fixed mesh and Δt both matrices — V/Δt + ν/2 (−∇²) for the velocity components and
 // −∇² for δp — are constant: they are factorised once and back-substituted every step.
 // Non-orthogonal parts of the Laplacians are explicit corrections (see FvGeometry).  For δp the
 // first solve takes the compact part only — the non-orthogonal part of the pressure enters the
 // fluxes through pⁿ⁻½ in the Rhie–Chow term, lagged by one step as in OpenFOAM's PISO without
-// non-orthogonal correctors — and each corrector re-solves with k_f·∇δp of the previous solve.
+// non-orthogonal correctors (first order in time on non-orthogonal cells) — and each corrector re-solves
+// with k_f·∇δp of the previous solve.  With correctors the first solve already takes k_f·∇δp of the
+// previous step's δp, and the run is second order in time on any cells.
 // Either way φⁿ⁺¹ is divergence-free to round-off, and the cell correction R(G) matches it.
 // The boundary values of U, p and δp are evaluated together with their cell gradients
 // (BoundaryConsistentGradient), so zero-gradient faces off their cells' normals (prisms) stay
@@ -71,6 +78,8 @@ struct FlowState {
     Eigen::MatrixXd convOld;
     bool haveOld = false;
     CellGradients gradU, gradP;
+    Eigen::MatrixXd pressureIncrement; // the last δp (the next step's non-orthogonal predictor)
+    bool havePressureIncrement = false;
     double time = 0.0;
     long timeIndex = 0;
 };
@@ -110,6 +119,12 @@ public:
     bool hasOldConvection() const { return haveOld_; }
     void setOldConvection(const Eigen::MatrixXd& convOld);
 
+    /// The last step's pressure increment δp = pⁿ⁺½ − pⁿ⁻½, where the non-orthogonal correctors of the
+    /// next step start (written with each time when there are correctors, for the same reason).
+    const Eigen::MatrixXd& pressureIncrement() const { return dp_.cells(); }
+    bool hasPressureIncrement() const { return previousIncrement_; }
+    void setPressureIncrement(const Eigen::MatrixXd& dp);
+
     /// Sets φ from the current U (interpolated, boundary values on the boundary) and removes its
     /// divergence with one projection; call after setting an initial U.
     void initialiseFluxes();
@@ -136,14 +151,22 @@ private:
     void buildViscousDiagonal();
     // τ_P from φⁿ (consistent interpolation); the faces' c_f and D_f follow from it in the flux loop.
     void updateCellTimeScales();
-    void solvePressureCorrection();
+    // predictNonOrthogonal: the first solve's non-orthogonal part from the previous δp (false: left out).
+    void solvePressureCorrection(bool predictNonOrthogonal);
+    // rhs += Σ_f k_f·(∇δp)_f of `grad` per cell (internal faces and pressure-fixed boundary faces).
+    void addNonOrthogonalPart(Eigen::VectorXd& rhs, const CellGradients& grad) const;
     void correct(bool updatePressure);
     void checkDivergence();
     // Boundary values of U from its cells (with the skew correction), and gradU_ = ∇U, the same
     // way after every step and on (re)start so that a restart continues bit for bit.
     void evaluateVelocityBoundary();
-    // The same for p and gradP_ = ∇p, whenever p changes.
+    // The same for p and gradP_ = ∇p, whenever p changes (and updatePressureForce()).
     void evaluatePressureBoundary();
+    // G_f(p) and the cells' pressure gradient from them, R(G(p)) (consistent; ∇p for timeStepScaled).
+    void updatePressureForce();
+    // G_f(q) = a_f (q_N − q_P) + k_f·(∇q)_f (without the k part if grad is null) on internal faces and
+    // faces where p is prescribed, 0 on the others (the velocity is prescribed there).
+    void faceNormalGradient(const VolField& q, const CellGradients* grad, Eigen::VectorXd& G) const;
 
     // k_f·(∇φ)_f of one component on an internal face, the face gradient interpolated from the cells.
     inline double nonOrthFlux(Label face, const CellGradients& grad, int component) const;
@@ -175,8 +198,11 @@ private:
     // work arrays
     Eigen::MatrixXd conv_, convOld_;
     CellGradients gradP_, gradU_;
+    CellGradients pressureForce_;          // the cells' pressure gradient: R(G(p)) (see updatePressureForce)
+    Eigen::VectorXd pressureFaceGradient_; // G_f(p)
     CellGradients gradDp_;            // ∇δp of the last corrector's k_f·∇δp (unused without correctors)
     bool correctedNonOrth_ = false;   // this step's δp solve had a non-orthogonal part
+    bool previousIncrement_ = false;  // dp_ holds the last step's δp
     Eigen::VectorXd faceCorrection_;  // G_f on every face (0 where the velocity is prescribed)
     CellGradients cellCorrection_;    // R(G)
     Eigen::MatrixXd rhsU_, Ustar_, UstarB_;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -81,31 +82,47 @@ TEST(CylinderFoamDRL, RestartContinuesAsIfUninterrupted) {
         EXPECT_EQ(two.column(name), one.column(name)) << name;
 }
 
-// Under sinusoidal control (a new action every 5 steps, restarted mid-action) the restart must
-// continue bit for bit as well: the law's time may not depend on how the run got there.
-TEST(CylinderFoamDRL, RestartUnderSinusoidalControlContinuesBitForBit) {
-    const auto sinusoidCase = [](const std::string& name, const std::string& endTime) {
-        const fs::path dir = coarseCase(name, endTime, "0.0105");
-        substituteInFile(dir / "constant/controlProperties", "actionInterval: 0.025", "actionInterval: 0.0025");
-        substituteInFile(dir / "constant/controlProperties", "type: none ",
-                         "type: sinusoid\n  amplitude: 1\n  frequency: 7.3\n  phase: 10\n ");
+// A straight run to t = 0.021 and one restarted from t = 0.0105, both of the coarse case as `edit`
+// leaves it, must end with the same fields and forces.
+static void expectRestartContinuesBitForBit(const std::string& name, const std::function<void(const fs::path&)>& edit) {
+    const auto editedCase = [&](const std::string& suffix, const std::string& endTime) {
+        const fs::path dir = coarseCase(name + suffix, endTime, "0.0105");
+        edit(dir);
         return dir;
     };
-    const fs::path straight = sinusoidCase("sinusoidStraight", "0.021");
+    const fs::path straight = editedCase("Straight", "0.021");
     const RunResult s = run((binDir / "cylinderFoamDRL").string() + " -case " + straight.string());
     ASSERT_EQ(s.status, 0) << s.output;
 
-    const fs::path restarted = sinusoidCase("sinusoidRestarted", "0.0105");
+    const fs::path restarted = editedCase("Restarted", "0.0105");
     ASSERT_EQ(run((binDir / "cylinderFoamDRL").string() + " -case " + restarted.string()).status, 0);
     substituteInFile(restarted / "system/controlDict", "endTime: 0.0105", "endTime: 0.021");
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + restarted.string());
     ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.find("not bit for bit"), std::string::npos) << r.output;
 
     for (const char* field : {"0.021/U", "0.021/p"}) // whole files: too long to print
         EXPECT_TRUE(readFile(straight / field) == readFile(restarted / field)) << field << " differs";
     const std::string a = lastLine(readFile(straight / "postProcessing/forceCoeffs/0/coefficient.dat"));
     const std::string b = lastLine(readFile(restarted / "postProcessing/forceCoeffs/0.0105/coefficient.dat"));
     EXPECT_EQ(a, b);
+}
+
+// Under sinusoidal control (a new action every 5 steps, restarted mid-action) the restart must
+// continue bit for bit as well: the law's time may not depend on how the run got there.
+TEST(CylinderFoamDRL, RestartUnderSinusoidalControlContinuesBitForBit) {
+    expectRestartContinuesBitForBit("sinusoid", [](const fs::path& dir) {
+        substituteInFile(dir / "constant/controlProperties", "actionInterval: 0.025", "actionInterval: 0.0025");
+        substituteInFile(dir / "constant/controlProperties", "type: none ",
+                         "type: sinusoid\n  amplitude: 1\n  frequency: 7.3\n  phase: 10\n ");
+    });
+}
+
+// With a non-orthogonal corrector the next step starts from the last δp: written as pressureIncrement.
+TEST(CylinderFoamDRL, RestartWithANonOrthogonalCorrectorContinuesBitForBit) {
+    expectRestartContinuesBitForBit("corrector", [](const fs::path& dir) {
+        substituteInFile(dir / "system/fvSolution", "nNonOrthogonalCorrectors: 0", "nNonOrthogonalCorrectors: 1");
+    });
 }
 
 // A run that diverges stops with the time, the cell and the Courant number, exits non-zero, and

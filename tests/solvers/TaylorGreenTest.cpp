@@ -4,7 +4,8 @@
 // viscosity.  The walls carry the exact (tangential) velocity; the pressure's normal derivative
 // is zero on them, and no boundary fixes its level (a reference cell does).  The error at t = 0.5
 // (Δt ∝ h, space and time together) must fall at second order between 16² and 32² cells, on
-// uniform and distorted hexahedra.  (Not yet on triangular prisms: docs/validation.md.)
+// uniform and distorted hexahedra (not yet on triangular prisms: docs/validation.md); and in time alone at a
+// fixed mesh, on all three.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,8 +30,9 @@ test::VelocityField taylorGreen() {
     };
 }
 
-// The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine).
-std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n, int refine) {
+// The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), the settings' defaults otherwise.
+std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n, int refine,
+                                                    int nNonOrthogonalCorrectors = 0) {
     const test::VelocityField exact = taylorGreen();
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
@@ -43,6 +45,7 @@ std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n,
     IncompressibleFlowSettings settings;
     settings.nu = nu;
     settings.deltaT = 0.2 / (n * refine); // Courant number ≈ 0.2 / refine
+    settings.nNonOrthogonalCorrectors = nNonOrthogonalCorrectors;
     auto flow = std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
     flow->initialiseFluxes();
     const int steps = static_cast<int>(std::lround(0.5 / settings.deltaT));
@@ -68,18 +71,22 @@ double taylorGreenError(int n, bool triangles, double distortion) {
 }
 
 // Temporal order at a fixed mesh: the velocity at t = 0.5 for Δt, Δt/2, Δt/4; the differences between
-// successive ones must fall ≈ 4× (second order in time).
-void expectSecondOrderInTime(bool triangles, double distortion) {
+// successive ones must fall ≈ 4× (second order in time).  Returns the order.
+double temporalOrder(bool triangles, double distortion, int nNonOrthogonalCorrectors) {
     const int n = 16;
     const PolyMesh mesh = box(n, triangles, distortion);
     std::vector<Eigen::MatrixXd> U;
     for (int refine : {1, 2, 4})
-        U.push_back(taylorGreenFlow(mesh, n, refine)->U().cells());
+        U.push_back(taylorGreenFlow(mesh, n, refine, nNonOrthogonalCorrectors)->U().cells());
     const double d1 = (U[0] - U[1]).cwiseAbs().maxCoeff(), d2 = (U[1] - U[2]).cwiseAbs().maxCoeff();
     const double order = std::log2(d1 / d2);
-    std::printf("velocity change at t = 0.5, dt -> dt/2 -> dt/4 on %d x %d: %.4e, %.4e: order %.2f\n", n, n, d1, d2,
-                order);
-    EXPECT_GT(order, 1.7) << "differences " << d1 << ", " << d2;
+    std::printf("velocity change at t = 0.5, dt -> dt/2 -> dt/4 on %d x %d (%d non-orthogonal correctors): %.4e, "
+                "%.4e: order %.2f\n", n, n, nNonOrthogonalCorrectors, d1, d2, order);
+    return order;
+}
+
+void expectSecondOrderInTime(bool triangles, double distortion, int nNonOrthogonalCorrectors = 0) {
+    EXPECT_GT(temporalOrder(triangles, distortion, nNonOrthogonalCorrectors), 1.7);
 }
 
 void expectSecondOrder(bool triangles, double distortion) {
@@ -91,6 +98,13 @@ void expectSecondOrder(bool triangles, double distortion) {
 
 TEST(TaylorGreen, SecondOrderOnUniformHexes) { expectSecondOrder(false, 0.0); }
 TEST(TaylorGreen, SecondOrderOnDistortedHexes) { expectSecondOrder(false, 0.04); }
-// In time alone, so far on orthogonal cells only: on distorted hexahedra and prisms the non-orthogonal part
-// of the pressure gradient, lagged by a step, leaves a first-order error (docs/validation.md).
 TEST(TaylorGreen, SecondOrderInTimeOnUniformHexes) { expectSecondOrderInTime(false, 0.0); }
+// On non-orthogonal cells second order in time needs a non-orthogonal corrector (whose first solve starts
+// from the previous step's δp); without, the non-orthogonal part of the pressure gradient lags by a step.
+TEST(TaylorGreen, SecondOrderInTimeOnDistortedHexesWithACorrector) { expectSecondOrderInTime(false, 0.04, 1); }
+TEST(TaylorGreen, SecondOrderInTimeOnPrismsWithACorrector) { expectSecondOrderInTime(true, 0.0, 1); }
+TEST(TaylorGreen, FirstOrderInTimeOnDistortedHexesWithoutCorrectors) {
+    const double order = temporalOrder(false, 0.04, 0);
+    EXPECT_GT(order, 0.8);
+    EXPECT_LT(order, 1.3);
+}
