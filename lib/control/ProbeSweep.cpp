@@ -390,17 +390,21 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const std::vec
     const fs::path sweepDir = caseDir / "sweep";
     fs::create_directories(sweepDir);
 
+    // Before hours of training, not after: every finished entry (the summary tabulates them all) and
+    // every started one to run must still match the sweep.
+    for (const SweepEntry& e : plan.entries)
+        if (entryStatus(caseDir, e) == EntryStatus::finished)
+            checkResults(caseDir, e, plan, resultsOf(caseDir, e));
     std::vector<std::size_t> todo;
     for (std::size_t i : entries) {
         const SweepEntry& e = plan.entries[i];
         // An entry an earlier probeSweep finished before results/ folders existed: pack it now.
-        if (entryStatus(caseDir, e) != EntryStatus::finished && fs::exists(sweepDir / e.name / "result.dat"))
+        if (entryStatus(caseDir, e) != EntryStatus::finished && fs::exists(sweepDir / e.name / "result.dat")) {
             packResults(sweepDir / e.name, e, plan);
-        // Before hours of training, not after: finished and started entries must still match the sweep.
-        const EntryStatus status = entryStatus(caseDir, e);
-        if (status == EntryStatus::finished)
             checkResults(caseDir, e, plan, resultsOf(caseDir, e));
-        else if (status == EntryStatus::started)
+        }
+        const EntryStatus status = entryStatus(caseDir, e);
+        if (status == EntryStatus::started)
             checkSettings(caseDir, e, plan, sweepDir / e.name, sweepDir / e.name);
         if (status != EntryStatus::finished)
             todo.push_back(i);

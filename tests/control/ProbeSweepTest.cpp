@@ -111,10 +111,15 @@ TEST(ProbeSweep, EntriesRunApartAndCollectedGiveTheLocalSweepsSummary) {
     EXPECT_NE(r.output.find("L_III-theta60-DF-seed5"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("agentProperties"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("sac.batchSize: 4 against 8"), std::string::npos) << r.output;
-    // ... and so is a local run over them, before it trains anything.
+    // ... and so is a local run over them, before it trains anything, even of another entry.
     r = probeSweep(collected);
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("sac.batchSize"), std::string::npos) << r.output;
+    fs::remove_all(collected / "sweep/L_III-theta150-DF-seed5");
+    r = probeSweep(collected, "-entry L_III-theta150-DF-seed5");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("sweep entry L_III-theta60-DF-seed5 has other settings"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(collected / "sweep/L_III-theta150-DF-seed5/training")) << "it trained first";
 
     r = probeSweep(collected, "-entry L_III-theta90-DF-seed5");
     EXPECT_NE(r.status, 0);
