@@ -29,6 +29,7 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     if (settings_.fluxInterpolation != "consistent" && settings_.fluxInterpolation != "timeStepScaled")
         throw InputError(fmt::format("unknown fluxInterpolation '{}'; valid choices are: consistent, timeStepScaled",
                                      settings_.fluxInterpolation));
+    consistent_ = settings_.fluxInterpolation == "consistent";
     U_.checkConditions();
     p_.checkConditions();
     for (int d = 0; d < 3; ++d)
@@ -117,10 +118,8 @@ void IncompressibleFlow::faceNormalGradient(const VolField& q, const CellGradien
 
 void IncompressibleFlow::updatePressureForce() {
     faceNormalGradient(p_, geo_.isOrthogonal() ? nullptr : &gradP_, pressureFaceGradient_);
-    if (settings_.fluxInterpolation == "consistent")
+    if (consistent_)
         reconstruction_.reconstruct(pressureFaceGradient_, pressureForce_);
-    else
-        pressureForce_ = gradP_;
 }
 
 void IncompressibleFlow::buildMatrices() {
@@ -345,11 +344,12 @@ void IncompressibleFlow::predictVelocity() {
             upwind ? explicitFaceTerms<true, 3>() : explicitFaceTerms<false, 3>();
         }
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
-        // gradP_ = ∇pⁿ⁻½, left by correct() (or setTime)
+        // the cells' pressure gradient of pⁿ⁻½, left by correct() (or setTime)
+        const CellGradients& force = cellPressureGradient();
         for (Label P = 0; P < n; ++P)
             for (int c : components_)
                 rhsU_(P, c) += V[P] / dt * U_.cells()(P, c) - c0 * conv_(P, c) - c1 * convOld_(P, c) -
-                               V[P] * pressureForce_(P, c);
+                               V[P] * force(P, c);
     }
 
     // Boundary values at tⁿ⁺¹ enter the implicit half.
@@ -411,12 +411,12 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
         uStar[i] = Ustar_.col(comps[i]).data();
         uOld[i] = U_.cells().col(comps[i]).data();
     }
-    const bool consistent = settings_.fluxInterpolation == "consistent";
+    const bool consistent = consistent_;
     if (consistent)
         updateCellTimeScales();
     const double memory = withMemory ? 1.0 : 0.0;
     const double* tauCell = cellTimeScale_.data();
-    const double* force = pressureForce_.data(); // row-major, 3 per cell
+    const double* force = cellPressureGradient().data(); // row-major, 3 per cell
     accumulateFaceSums<1>(mesh_, {divStar_.data()}, {-1.0}, [&](Label f, Label P, Label N, double* v) {
         const double wf = w[f];
         const Vector& Sf = S[f];
@@ -445,7 +445,7 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
         if (pressureFixedPatch_[b.patch]) {
             double gS = 0.0;
             for (int k : components_)
-                gS += pressureForce_(P, k) * S[f][k];
+                gS += force[3 * P + k] * S[f][k];
             // No memory on boundary faces (as OpenFOAM's ddtCorr): it spoils skewed outlets (prisms); the
             // Δt here reaches the steady state only through RC at the outlet, zero where p is linear there.
             phiStar_[f] = uS + dt * (gS - pressureFaceGradient_[f]);
@@ -484,7 +484,7 @@ void IncompressibleFlow::solvePressureCorrection(bool predictNonOrthogonal) {
     // in time; without correctors it lags by a step (first order).  Without correctors that start is
     // unstable on gridII's 42° faces (the deferred correction converges there with alternating sign).
     const bool predict = predictNonOrthogonal && previousIncrement_ && nCorr > 0 &&
-                         settings_.fluxInterpolation == "consistent";
+                         consistent_;
     rhsP_ = -divStar_ / dt;
     if (predict) {
         gradientDp_->evaluate(dp_, gradDp_);

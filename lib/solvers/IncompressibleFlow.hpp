@@ -164,6 +164,8 @@ private:
     void evaluatePressureBoundary();
     // G_f(p) and the cells' pressure gradient from them, R(G(p)) (consistent; ∇p for timeStepScaled).
     void updatePressureForce();
+    // The cells' pressure gradient: R(G(p)) with consistent fluxes, the least-squares ∇p otherwise.
+    const CellGradients& cellPressureGradient() const { return consistent_ ? pressureForce_ : gradP_; }
     // G_f(q) = a_f (q_N − q_P) + k_f·(∇q)_f (without the k part if grad is null) on internal faces and
     // faces where p is prescribed, 0 on the others (the velocity is prescribed there).
     void faceNormalGradient(const VolField& q, const CellGradients* grad, Eigen::VectorXd& G) const;
@@ -198,7 +200,8 @@ private:
     // work arrays
     Eigen::MatrixXd conv_, convOld_;
     CellGradients gradP_, gradU_;
-    CellGradients pressureForce_;          // the cells' pressure gradient: R(G(p)) (see updatePressureForce)
+    CellGradients pressureForce_;          // R(G(p)), kept with consistent fluxes (see updatePressureForce)
+    bool consistent_ = true;               // fluxInterpolation: consistent
     Eigen::VectorXd pressureFaceGradient_; // G_f(p)
     CellGradients gradDp_;            // ∇δp of the last corrector's k_f·∇δp (unused without correctors)
     bool correctedNonOrth_ = false;   // this step's δp solve had a non-orthogonal part
