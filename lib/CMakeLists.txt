@@ -27,6 +27,15 @@ function(dfdrl_module name)
 endfunction()
 
 dfdrl_module(core EXTERNAL Eigen3::Eigen fmt::fmt Threads::Threads)
+# core/Version.hpp's definition, generated from `git describe` now and before every build
+set(version_cpp ${CMAKE_BINARY_DIR}/generated/Version.cpp)
+set(write_version ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${version_cpp}
+    -DPROJECT_VERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/WriteVersion.cmake)
+execute_process(COMMAND ${write_version})
+add_custom_target(dfdrl_version COMMAND ${write_version} BYPRODUCTS ${version_cpp}
+                  COMMENT "Version from git describe")
+target_sources(dfdrl_core PRIVATE ${version_cpp})
+add_dependencies(dfdrl_core dfdrl_version)
 dfdrl_module(io DEPENDS core EXTERNAL ${DFDRL_YAML_TARGET})
 dfdrl_module(mesh DEPENDS core io)
 dfdrl_module(linalg DEPENDS core EXTERNAL SuiteSparse::CHOLMOD)

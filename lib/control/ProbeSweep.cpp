@@ -5,18 +5,21 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <optional>
 #include <sstream>
 #include <thread>
 
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include "control/DrlTraining.hpp"
 #include "control/FlowControlEnvironment.hpp"
 #include "core/Log.hpp"
 #include "core/Timer.hpp"
+#include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/OutputFolder.hpp"
 #include "postProcessing/SensorLayout.hpp"
@@ -35,7 +38,9 @@ std::string emit(const YAML::Node& node) {
 
 /// The layouts of one `layouts` item: a list value (theta, N) expands into one layout per value.
 std::vector<std::pair<std::string, YAML::Node>> expandLayout(const Dictionary& item) {
-    const YAML::Node& node = item.node();
+    YAML::Node node = YAML::Clone(item.node());
+    node.remove("states"); // the sweep's keys, not the layout's
+    node.remove("repeats");
     std::string listKey;
     for (const auto& kv : node)
         if (kv.second.IsSequence() && kv.first.as<std::string>() != "points" && kv.first.as<std::string>() != "centre" &&
@@ -225,9 +230,10 @@ void packResults(const fs::path& sub, const SweepEntry& entry, const SweepPlan& 
                         fmt::format("# probeSweep: one finished entry; meanCd, return, stdCl over the last 10 training "
                                     "episodes, dragReduction [%] dfEval's\nname: {}\nlayout: {}\nparameter: \"{}\"\n"
                                     "state: {}\nseed: {}\nevaluationActions: {}\nmeanCd: {:.9g}\nreturn: {:.9g}\n"
-                                    "stdCl: {:.9g}\ndragReduction: {:.9g}\n",
+                                    "stdCl: {:.9g}\ndragReduction: {:.9g}\nbuild: \"{}\"\n",
                                     entry.name, entry.layout, entry.parameter, entry.state, entry.seed,
-                                    plan.evaluationActions, r.meanCd, r.meanReturn, r.stdCl, r.dragReduction));
+                                    plan.evaluationActions, r.meanCd, r.meanReturn, r.stdCl, r.dragReduction,
+                                    buildVersion()));
     fs::remove_all(results);
     fs::rename(partial, results);
 }
@@ -239,6 +245,7 @@ SweepResult readResult(const fs::path& results) {
     r.meanReturn = d.get<double>("return");
     r.stdCl = d.get<double>("stdCl");
     r.dragReduction = d.get<double>("dragReduction");
+    r.build = d.getOr<std::string>("build", "");
     for (const std::string& key : d.keys())
         d.ignore(key);
     return r;
@@ -295,6 +302,12 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
         if (s != "dynamicFeature" && s != "vanilla")
             throw d.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
     for (const Dictionary& item : d.dictList("layouts")) {
+        // an item may narrow the sweep's states and repeats for its own layouts
+        const std::vector<std::string> itemStates = item.getOr<std::vector<std::string>>("states", states);
+        for (const std::string& s : itemStates)
+            if (s != "dynamicFeature" && s != "vanilla")
+                throw item.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
+        const int itemRepeats = item.getAtLeastOr<int>("repeats", repeats, 1);
         for (const auto& [parameter, node] : expandLayout(item)) {
             const std::string yaml = emit(node);
             try { // checked as constant/sensorProperties would be
@@ -304,8 +317,8 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
             } catch (const InputError& e) {
                 throw InputError(item.location(), e.what());
             }
-            for (const std::string& state : states)
-                for (int r = 0; r < repeats; ++r) {
+            for (const std::string& state : itemStates)
+                for (int r = 0; r < itemRepeats; ++r) {
                     SweepEntry e;
                     e.layout = node["layout"].as<std::string>();
                     e.parameter = parameter;
@@ -313,6 +326,10 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
                     e.state = state;
                     e.seed = baseSeed + r;
                     e.name = entryName(e.layout, parameter, state, e.seed);
+                    for (const SweepEntry& other : plan.entries)
+                        if (other.name == e.name)
+                            throw InputError(item.location(),
+                                             fmt::format("this layout gives the entry {} a second time", e.name));
                     plan.entries.push_back(e);
                 }
         }
@@ -354,18 +371,27 @@ std::size_t writeSweepSummary(const fs::path& caseDir, const SweepPlan& plan) {
                        "dfEval's drag reduction [%]\n# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl"
                        "\tdragReduction\n";
     std::size_t rows = 0;
+    std::map<std::string, std::vector<std::string>> builds; // build → entries
     for (const SweepEntry& e : plan.entries) {
         const fs::path results = resultsOf(caseDir, e);
         if (!fs::exists(results / "result.dat"))
             continue;
         checkResults(caseDir, e, plan, results);
         const SweepResult r = readResult(results);
+        builds[r.build.empty() ? "unrecorded" : r.build].push_back(e.name);
         text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\n", e.name, e.layout,
                             e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn, r.stdCl,
                             r.dragReduction);
         ++rows;
     }
     writeFileAtomically(caseDir / "sweep/summary.dat", text);
+    // The settings check cannot see a change of the code; the builds can only be reported.
+    if (builds.size() > 1) {
+        std::string list;
+        for (const auto& [build, names] : builds)
+            list += fmt::format("\n  {}: {}", build, fmt::join(names, ", "));
+        log::warning("probeSweep: the summary's entries were run by {} builds:{}", builds.size(), list);
+    }
     return rows;
 }
 

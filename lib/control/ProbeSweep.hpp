@@ -9,6 +9,7 @@
 //     - {layout: L_II, N: [4, 8, 12, 24, 36]}
 //   states: [dynamicFeature]       # and/or vanilla: the agentProperties state.type
 //   repeats: 3                     # seeds training.seed + 0 .. repeats − 1
+//   (a layouts item may carry its own states and repeats, e.g. {layout: L_I, repeats: 2})
 //   parallel: 2                    # trainings at once (one per core)
 //   environments: 1                # environments per training (threads each)
 //   episodes: 200                  # optional: overrides agentProperties training.episodes
@@ -21,8 +22,9 @@
 // entry packs its results into <case>/sweep/<name>/results/, small files that can be copied or
 // committed on their own:
 //
-//   result.dat          the entry (name, layout, parameter, state, seed, episodes, evaluationActions) and
-//                       over the last 10 training episodes meanCd, return, stdCl; dfEval's dragReduction
+//   result.dat          the entry (name, layout, parameter, state, seed, episodes, evaluationActions),
+//                       over the last 10 training episodes meanCd, return, stdCl; dfEval's dragReduction;
+//                       the build that ran it (core/Version.hpp)
 //   learningCurve.dat, evaluation.dat, diagnostics.dat, policy      from training/
 //   forceSummary.dat, psd.dat, log.dfEval                           from dfEval's evaluation/
 //   settings/           the constant/ and system/ dictionaries the entry ran with
@@ -66,6 +68,7 @@ struct SweepPlan {
 struct SweepResult {
     double meanCd = 0, meanReturn = 0, stdCl = 0; // over the last 10 training episodes
     double dragReduction = 0;                    // dfEval's [%]
+    std::string build;                           // buildVersion() of the probeSweep that packed it ("" before)
 };
 
 /// Where an entry stands in `caseDir`: finished (results/result.dat), started (its sub-case exists), or not.

@@ -8,6 +8,7 @@
 
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "core/Version.hpp"
 
 namespace dfdrl {
 
@@ -96,6 +97,7 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
         log::info("/*---------------------------------------------------------------------------*\\");
         log::info("  dfdrl {:<20} deep RL for active flow control", name);
         log::info("  Case : {}", std::filesystem::absolute(args.caseDir).lexically_normal().string());
+        log::info("  Build: {}", buildVersion());
         log::info("\\*---------------------------------------------------------------------------*/");
     }
     try {

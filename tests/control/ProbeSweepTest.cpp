@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "PlantCase.hpp"
+#include "core/Version.hpp"
 
 using namespace dfdrl::test;
 namespace fs = std::filesystem;
@@ -56,6 +57,9 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
                              "settings/system/controlDict"})
         EXPECT_TRUE(fs::exists(sub / "results" / file)) << file;
     EXPECT_NE(readFile(sub / "results/result.dat").find("state: vanilla"), std::string::npos);
+    // and says which code made it
+    EXPECT_NE(readFile(sub / "results/result.dat").find(std::string("build: \"") + dfdrl::buildVersion() + "\""),
+              std::string::npos);
 
     // A second run has nothing to do; an entry without its result resumes from its checkpoint.
     r = probeSweep(dir);
@@ -148,4 +152,32 @@ TEST(ProbeSweep, BadSweepsNameTheDictionaryLine) {
     r = probeSweep(dir);
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("repeats"), std::string::npos) << r.output;
+}
+
+TEST(ProbeSweep, LayoutItemsNarrowTheStatesAndRepeats) {
+    // the sensor study's shape: L_III with DF only and two seeds at one angle, the rest of the sweep's
+    const fs::path dir = sweepCase("itemSettings", "layouts:\n  - {layout: L_III, theta: [150], repeats: 2, "
+                                                   "states: [dynamicFeature]}\n  - {layout: L_II, N: [4, 8]}\n"
+                                                   "states: [dynamicFeature, vanilla]\n");
+    const RunResult r = probeSweep(dir, "-list -noBanner");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::vector<std::string> names;
+    std::istringstream in(r.output);
+    for (std::string line; std::getline(in, line);) // number, name, status: tab-separated
+        names.push_back(line.substr(line.find('\t') + 1, line.rfind('\t') - line.find('\t') - 1));
+    EXPECT_EQ(names, (std::vector<std::string>{"L_III-theta150-DF-seed5", "L_III-theta150-DF-seed6",
+                                                "L_II-N4-DF-seed5", "L_II-N4-vanilla-seed5", "L_II-N8-DF-seed5",
+                                                "L_II-N8-vanilla-seed5"}));
+
+    fs::path bad = sweepCase("itemBadState", "layouts:\n  - {layout: L_I}\n  - {layout: L_II, N: 4, states: [df]}\n");
+    RunResult e = probeSweep(bad, "-list");
+    EXPECT_NE(e.status, 0);
+    EXPECT_NE(e.output.find("probeSweepDict:3"), std::string::npos) << e.output;
+    EXPECT_NE(e.output.find("'df'"), std::string::npos) << e.output;
+
+    bad = sweepCase("itemTwice", "layouts:\n  - {layout: L_II, N: [4]}\n  - {layout: L_II, N: [4, 8]}\n");
+    e = probeSweep(bad, "-list");
+    EXPECT_NE(e.status, 0);
+    EXPECT_NE(e.output.find("probeSweepDict:3"), std::string::npos) << e.output;
+    EXPECT_NE(e.output.find("L_II-N4-DF-seed5 a second time"), std::string::npos) << e.output;
 }
