@@ -181,7 +181,7 @@ void FlowCase::executeFunctionObjects() {
 }
 
 FlowView FlowCase::view(double time) const {
-    return FlowView{*mesh_, flow_->U(), flow_->p(), time, flow_->settings().nu};
+    return FlowView{*mesh_, flow_->U(), flow_->pressureAtVelocityTime(), time, flow_->settings().nu};
 }
 
 void FlowCase::advance() {
@@ -200,7 +200,7 @@ void FlowCase::writeTime() const {
         writeFaceFlux(*mesh_, std::as_const(*flow_).phi(), partial / "phi", name);
         writeCellField(*mesh_, "convectionU_0", flow_->oldConvection(), convectionDims, partial / "convectionU_0",
                        name);
-        if (flow_->hasPressureIncrement() && flow_->settings().nNonOrthogonalCorrectors > 0)
+        if (flow_->hasPressureIncrement()) // the correctors' start, and the pressure the function objects read
             writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(), kinematicPressureDimensions,
                            partial / "pressureIncrement", name);
     } catch (const IOError&) { // a full disk: leave no half-written folder behind

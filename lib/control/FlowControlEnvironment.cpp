@@ -80,7 +80,7 @@ ForceCoefficients FlowControlEnvironment::forces() const {
 }
 
 Eigen::VectorXd FlowControlEnvironment::observe() const {
-    return sensors_.sample(case_.flow().p(), case_.flow().U());
+    return sensors_.sample(case_.flow().pressureAtVelocityTime(), case_.flow().U());
 }
 
 Eigen::VectorXd FlowControlEnvironment::resetEpisode(std::optional<std::uint64_t>) {

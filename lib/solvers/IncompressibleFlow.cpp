@@ -20,7 +20,7 @@ double IncompressibleFlow::nonOrthFlux(Label f, const CellGradients& grad, int c
 IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolField p,
                                        const IncompressibleFlowSettings& settings)
     : mesh_(mesh), geo_(mesh), settings_(settings), U_(std::move(U)), p_(std::move(p)),
-      dp_("dp", mesh, 1, p_.dimensions()), phi_(Eigen::VectorXd::Zero(mesh.nFaces())), reconstruction_(geo_) {
+      dp_("dp", mesh, 1, p_.dimensions()), pressureNow_("p", mesh, 1, p_.dimensions()), phi_(Eigen::VectorXd::Zero(mesh.nFaces())), reconstruction_(geo_) {
     if (U_.nComponents() != 3 || p_.nComponents() != 1)
         throw Error("IncompressibleFlow: U must be a vector field and p a scalar field");
     if (settings_.convection != "linear" && settings_.convection != "linearUpwind")
@@ -230,7 +230,22 @@ void IncompressibleFlow::setPressureIncrement(const Eigen::MatrixXd& dp) {
     if (dp.rows() != mesh_.nCells() || dp.cols() != 1)
         throw Error("setPressureIncrement: wrong size");
     dp_.cells() = dp;
+    dp_.evaluateBoundary();
     previousIncrement_ = true;
+    pressureNowCurrent_ = false;
+}
+
+const VolField& IncompressibleFlow::pressureAtVelocityTime() const {
+    if (!pressureNowCurrent_) {
+        pressureNow_.cells() = p_.cells();
+        pressureNow_.boundary() = p_.boundary();
+        if (previousIncrement_) { // none before the first step: p is then the initial one, at U's time
+            pressureNow_.cells() += 0.5 * dp_.cells();
+            pressureNow_.boundary() += 0.5 * dp_.boundary();
+        }
+        pressureNowCurrent_ = true;
+    }
+    return pressureNow_;
 }
 
 template <bool upwind, int NC>
@@ -601,6 +616,7 @@ const StepReport& IncompressibleFlow::advance() {
     solvePressureCorrection(true);
     correct(true);
     previousIncrement_ = true;
+    pressureNowCurrent_ = false;
     convOld_.swap(conv_); // conv_ is recomputed from scratch next step
     haveOld_ = true;
     time_ += settings_.deltaT;
@@ -628,6 +644,7 @@ void IncompressibleFlow::initialiseFluxes() {
     solvePressureCorrection(false);
     correct(false);
     previousIncrement_ = false; // that δp projected a field, it is no pressure increment
+    pressureNowCurrent_ = false;
     time_ = t0;
     p_.cells() = pSave;
     evaluatePressureBoundary(); // its boundary values and gradP_, zeroed for the projection
@@ -652,8 +669,11 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
     gradP_ = s.gradP;
     updatePressureForce();
     previousIncrement_ = s.havePressureIncrement && s.pressureIncrement.rows() == mesh_.nCells();
-    if (previousIncrement_)
+    if (previousIncrement_) {
         dp_.cells() = s.pressureIncrement;
+        dp_.evaluateBoundary();
+    }
+    pressureNowCurrent_ = false;
     time_ = s.time;
     timeIndex_ = s.timeIndex;
     fluxSumsCurrent_ = false;

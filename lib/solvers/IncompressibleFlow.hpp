@@ -33,6 +33,8 @@
 // with k_f·∇δp of the previous solve.  With correctors the first solve already takes k_f·∇δp of the
 // previous step's δp, and the run is second order in time on any cells.
 // Either way φⁿ⁺¹ is divergence-free to round-off, and the cell correction R(G) matches it.
+// The pressure is half a step behind the velocity; what the outside reads at tⁿ⁺¹ (forces, probes,
+// sensors) is pressureAtVelocityTime() = pⁿ⁺½ + δp/2.
 // The boundary values of U, p and δp are evaluated together with their cell gradients
 // (BoundaryConsistentGradient), so zero-gradient faces off their cells' normals (prisms) stay
 // second order.
@@ -104,8 +106,17 @@ public:
     const FvGeometry& geometry() const { return geo_; }
     VolField& U() { return U_; }
     const VolField& U() const { return U_; }
-    VolField& p() { return p_; }
+    /// The solver's pressure pⁿ⁺½ (half a step behind U: what a restart needs); the mutable one is for
+    /// setting it.
+    VolField& p() {
+        pressureNowCurrent_ = false;
+        return p_;
+    }
     const VolField& p() const { return p_; }
+    /// The pressure at the time of U, pⁿ⁺¹ = pⁿ⁺½ + δp/2 (second order): what forces, probes and sensors
+    /// read.  With pⁿ⁺½ instead, the pressure and viscous parts of a force are half a step apart, and an
+    /// oscillating force's amplitude is first order in Δt (docs/validation.md).
+    const VolField& pressureAtVelocityTime() const;
     /// Face volume fluxes φ = u_f · S_f (all faces); the mutable one is for setting them (a restart).
     Eigen::VectorXd& phi() {
         fluxSumsCurrent_ = false;
@@ -184,6 +195,8 @@ private:
     VolField U_;
     VolField p_;
     VolField dp_; // δp, with the pressure's condition types and zero reference values
+    mutable VolField pressureNow_;            // pressureAtVelocityTime(), made when asked for
+    mutable bool pressureNowCurrent_ = false; // it belongs to p_ and dp_ as they are
     Eigen::VectorXd phi_;
 
     double time_ = 0.0;

@@ -99,7 +99,7 @@ TEST(FlowControlEnvironment, ObservationIsTheSensorReadingOfTheStoredState) {
     const Eigen::VectorXd s0 = env.reset();
     FlowCase stored(plantCase(), FlowCaseOptions{4.0, false});
     SensorArray sensors(stored.mesh(), SensorLayout::readFile(plantCase() / "constant/sensorProperties"));
-    EXPECT_TRUE(s0 == sensors.sample(stored.flow().p(), stored.flow().U()));
+    EXPECT_TRUE(s0 == sensors.sample(stored.flow().pressureAtVelocityTime(), stored.flow().U()));
 }
 
 TEST(FlowControlEnvironment, ZeroActionContinuesTheUncontrolledRun) {

@@ -108,3 +108,26 @@ TEST(TaylorGreen, FirstOrderInTimeOnDistortedHexesWithoutCorrectors) {
     EXPECT_GT(order, 0.8);
     EXPECT_LT(order, 1.3);
 }
+
+// What forces and probes read is the pressure at the velocity's time, pⁿ⁺½ + δp/2: at t = 0.5 it converges
+// at second order in Δt, where the solver's own pⁿ⁺½, half a step behind, converges at first.
+TEST(TaylorGreen, PressureAtTheVelocitysTimeIsSecondOrderInTime) {
+    const int n = 16;
+    const PolyMesh mesh = box(n, false, 0.0);
+    std::vector<Eigen::VectorXd> now, half;
+    const auto level = [](const Eigen::MatrixXd& p) { // the level is the reference cell's; compare shapes
+        return Eigen::VectorXd(p.col(0).array() - p.col(0).mean());
+    };
+    for (int refine : {1, 2, 4}) {
+        const auto flow = taylorGreenFlow(mesh, n, refine);
+        now.push_back(level(flow->pressureAtVelocityTime().cells()));
+        half.push_back(level(flow->p().cells()));
+    }
+    const auto order = [](const std::vector<Eigen::VectorXd>& p) {
+        return std::log2((p[0] - p[1]).cwiseAbs().maxCoeff() / (p[1] - p[2]).cwiseAbs().maxCoeff());
+    };
+    std::printf("pressure change at t = 0.5, dt -> dt/2 -> dt/4: order %.2f at the velocity's time, %.2f "
+                "half a step behind\n", order(now), order(half));
+    EXPECT_GT(order(now), 1.7);
+    EXPECT_LT(order(half), 1.3);
+}
