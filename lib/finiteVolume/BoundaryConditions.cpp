@@ -42,12 +42,16 @@ void registerStandardBoundaryConditions(BoundaryConditionRegistry& r) {
     r.add("parabolicInlet", [](const PolyMesh& m, Label p, int nc, const foam::Dict& d) {
         requireVector(d, nc, "parabolicInlet");
         d.ignore("value");
-        const double Um = d.finiteScalar("Um");
+        TimeFunctionEntry Um = readTimeFunction(d, "Um", 1);
         if (d.has("direction")) {
             const Vector dir = d.finiteVector("direction");
-            return std::make_unique<ParabolicInletCondition>(m, p, Um, &dir);
+            return std::make_unique<ParabolicInletCondition>(m, p, std::move(Um), &dir);
         }
-        return std::make_unique<ParabolicInletCondition>(m, p, Um);
+        return std::make_unique<ParabolicInletCondition>(m, p, std::move(Um));
+    });
+    r.add("uniformFixedValue", [](const PolyMesh& m, Label p, int nc, const foam::Dict& d) {
+        d.ignore("value");
+        return std::make_unique<UniformFixedValueCondition>(m, p, nc, readTimeFunction(d, "uniformValue", nc));
     });
     for (const char* name : {"symmetry", "symmetryPlane"})
         r.add(name, [](const PolyMesh& m, Label p, int nc, const foam::Dict& d) {

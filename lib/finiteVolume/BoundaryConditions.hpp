@@ -3,7 +3,8 @@
 // (0/U, 0/p), as OpenFOAM does.  Each module adds its conditions with an explicit register
 // function; an unknown type is an error that lists the valid ones.
 //
-//   inlet    { type parabolicInlet; Um 1.5; }     // Um: centre-line speed [m/s]
+//   inlet    { type parabolicInlet; Um 1.5; }     // Um: centre-line speed [m/s], or a time function
+//   inlet    { type uniformFixedValue; uniformValue table ((0 (0 0 0)) (1 (1 0 0))); }
 //   outlet   { type zeroGradient; }
 //   walls    { type noSlip; }
 //   cylinder { type fixedValue; value uniform (0 0 0); }
@@ -22,7 +23,7 @@ using BoundaryConditionRegistry =
 /// The registry, with the standard conditions registered on first use.
 BoundaryConditionRegistry& boundaryConditions();
 
-/// fixedValue, zeroGradient, noSlip, parabolicInlet, symmetry, symmetryPlane.
+/// fixedValue, uniformFixedValue, zeroGradient, noSlip, parabolicInlet, symmetry, symmetryPlane.
 void registerStandardBoundaryConditions(BoundaryConditionRegistry& registry);
 
 } // namespace dfdrl

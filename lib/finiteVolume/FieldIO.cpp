@@ -120,7 +120,10 @@ void writeVolField(const VolField& field, const std::filesystem::path& file, con
         } else {
             w.word("type", bc->type());
             for (const auto& [k, v] : bc->entries())
-                w.entry(k, v);
+                if (!v.empty() && v.front() == '{') // a coefficients' dictionary, e.g. UmCoeffs
+                    w.rawDict(k, v);
+                else
+                    w.entry(k, v);
             writeValues(w, "value", field.boundary().middleRows(patch.start - nI, patch.size));
         }
         w.endDict();

@@ -105,6 +105,12 @@ void Writer::entry(std::string_view key, std::string_view rawValue) {
     out_ += ";\n";
 }
 
+void Writer::rawDict(std::string_view key, std::string_view rawBody) {
+    keyword(key);
+    out_ += rawBody;
+    out_ += '\n';
+}
+
 void Writer::word(std::string_view key, std::string_view value) {
     entry(key, value);
 }

@@ -36,6 +36,7 @@ public:
     // Entries of the current dictionary: `keyword<padding>value;`.  A keyword that is not a valid word (such
     // as the pattern "(inlet|outlet)") is written in quotes.
     void entry(std::string_view key, std::string_view rawValue); // value written as given
+    void rawDict(std::string_view key, std::string_view rawBody);  // `key { ... }` with the braces given
     void word(std::string_view key, std::string_view value);
     void text(std::string_view key, std::string_view value); // quoted
     void scalar(std::string_view key, Scalar value);

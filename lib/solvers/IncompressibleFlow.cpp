@@ -211,12 +211,21 @@ std::string IncompressibleFlow::describeSolvers() const {
 }
 
 void IncompressibleFlow::setTime(double t, long index) {
-    time_ = t;
-    timeIndex_ = index;
+    setClock(t, index);
     U_.updateBoundary(time_);
     evaluateVelocityBoundary();
     p_.updateBoundary(time_);
     evaluatePressureBoundary();
+}
+
+void IncompressibleFlow::setClock(double t, long index) {
+    time_ = t;
+    timeIndex_ = index;
+    // The step times are origin + index Δt, so that a restart (or a restored state) evaluates
+    // time-dependent conditions at the same times, to the bit, as the run that wrote it.
+    timeOrigin_ = t - static_cast<double>(index) * settings_.deltaT;
+    if (std::abs(timeOrigin_) <= 1e-9 * settings_.deltaT)
+        timeOrigin_ = 0.0;
 }
 
 void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
@@ -368,7 +377,7 @@ void IncompressibleFlow::predictVelocity() {
     }
 
     // Boundary values at tⁿ⁺¹ enter the implicit half.
-    U_.updateBoundary(time_ + dt);
+    U_.updateBoundary(nextTime());
     const auto& own = mesh_.owner();
     const auto& a = geo_.deltaCoeffs();
     for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi) {
@@ -559,7 +568,7 @@ void IncompressibleFlow::correct(bool updatePressure) {
 
     if (updatePressure) {
         p_.cells().col(0) += dp.col(0);
-        p_.updateBoundary(time_ + dt);
+        p_.updateBoundary(nextTime());
         evaluatePressureBoundary();
     }
 }
@@ -619,8 +628,8 @@ const StepReport& IncompressibleFlow::advance() {
     pressureNowCurrent_ = false;
     convOld_.swap(conv_); // conv_ is recomputed from scratch next step
     haveOld_ = true;
-    time_ += settings_.deltaT;
     ++timeIndex_;
+    time_ = timeOrigin_ + static_cast<double>(timeIndex_) * settings_.deltaT;
     {
         ScopedTimer t(timers_["checks"]);
         checkDivergence();
@@ -638,14 +647,13 @@ void IncompressibleFlow::initialiseFluxes() {
     const Eigen::MatrixXd pSave = p_.cells();
     p_.cells().setZero();
     p_.boundary().setZero();
-    const double t0 = time_;
-    time_ -= settings_.deltaT; // correct() evaluates conditions at time_ + Δt
+    --timeIndex_; // correct() evaluates the conditions at the next step's time
     computePredictedFluxes(false);
     solvePressureCorrection(false);
     correct(false);
     previousIncrement_ = false; // that δp projected a field, it is no pressure increment
     pressureNowCurrent_ = false;
-    time_ = t0;
+    ++timeIndex_;
     p_.cells() = pSave;
     evaluatePressureBoundary(); // its boundary values and gradP_, zeroed for the projection
 }
@@ -674,8 +682,7 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
         dp_.evaluateBoundary();
     }
     pressureNowCurrent_ = false;
-    time_ = s.time;
-    timeIndex_ = s.timeIndex;
+    setClock(s.time, s.timeIndex);
     fluxSumsCurrent_ = false;
 }
 

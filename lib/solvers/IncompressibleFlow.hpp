@@ -97,6 +97,8 @@ public:
     const StepReport& advance();
 
     double time() const { return time_; }
+    /// tⁿ⁺¹, where the step being taken evaluates its boundary conditions.
+    double nextTime() const { return timeOrigin_ + static_cast<double>(timeIndex_ + 1) * settings_.deltaT; }
     long timeIndex() const { return timeIndex_; }
     void setTime(double t, long index);
     double deltaT() const { return settings_.deltaT; }
@@ -201,6 +203,8 @@ private:
 
     double time_ = 0.0;
     long timeIndex_ = 0;
+    double timeOrigin_ = 0.0; // the step times are timeOrigin_ + index Δt (setClock)
+    void setClock(double t, long index);
 
     bool haveOld_ = false; // convOld_ holds C(uⁿ⁻¹)
 

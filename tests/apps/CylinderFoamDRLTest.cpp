@@ -125,6 +125,16 @@ TEST(CylinderFoamDRL, RestartWithANonOrthogonalCorrectorContinuesBitForBit) {
     });
 }
 
+// An inflow that follows a table (restarted between two of its points) continues bit for bit too, and
+// the written inlet keeps the table.
+TEST(CylinderFoamDRL, RestartMidTableOfTheInflowContinuesBitForBit) {
+    expectRestartContinuesBitForBit("inletTable", [](const fs::path& dir) {
+        substituteInFile(dir / "0/U", "Um              1.5;", "Um              table ((0 1.2) (0.015 1.5) (1 1.5));");
+    });
+    const std::string written = readFile(fs::temp_directory_path() / "dfdrl_inletTableRestarted/0.0105/U");
+    EXPECT_NE(written.find("table ( ( 0 1.2 ) ( 0.015 1.5 ) ( 1 1.5 ) );"), std::string::npos) << written;
+}
+
 // A run that diverges stops with the time, the cell and the Courant number, exits non-zero, and
 // leaves the time folders written before it complete (none half-written for the failed step).
 TEST(CylinderFoamDRL, DivergenceStopsTheRunAndKeepsTheLastGoodTime) {

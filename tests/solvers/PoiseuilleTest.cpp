@@ -5,6 +5,7 @@
 
 #include "ChannelMesh.hpp"
 #include "finiteVolume/StandardConditions.hpp"
+#include "finiteVolume/TimeFunction.hpp"
 #include "solvers/IncompressibleFlow.hpp"
 
 using namespace dfdrl;
@@ -62,3 +63,29 @@ TEST(Poiseuille, SecondOrderOnUniformHexes) { expectSecondOrder(0.0, false); }
 TEST(Poiseuille, SecondOrderOnDistortedHexes) { expectSecondOrder(0.04, false); }
 // Quads split into two triangular prisms: boundary-cell centres sit h/6 off the face normals.
 TEST(Poiseuille, SecondOrderOnPrisms) { expectSecondOrder(0.0, true); }
+
+// An inflow that ramps in time (a table of Um): at every step the inlet's face values are the
+// table's Um at the new time times the parabola, and the flow through the channel follows it.
+TEST(TimeVaryingInlet, InletFacesFollowTheTableEveryStep) {
+    const PolyMesh mesh = buildBoxMesh(test::channelMesh(8, 0.0, false));
+    auto flow = test::channelFlow(mesh, 1.0, 0.1, 0.01);
+    const Label left = mesh.findPatch("left");
+    const foam::Dict d = foam::Dict::parse("Um table ((0 0.5) (0.1 1.5) (1 1.5));", "0/U");
+    flow->U().setCondition(left, std::make_unique<ParabolicInletCondition>(mesh, left, readTimeFunction(d, "Um", 1)));
+    const ParabolicInletCondition unit(mesh, left, 1.0);
+    flow->U().updateBoundary(0.0);
+    flow->initialiseFluxes();
+    const Label first = mesh.patches()[left].start - mesh.nInternalFaces();
+    for (int step = 1; step <= 15; ++step) {
+        flow->advance();
+        const double t = flow->time(), Um = t < 0.1 ? 0.5 + 10.0 * t : 1.5;
+        const Eigen::MatrixXd faces = flow->U().boundary().middleRows(first, unit.size());
+        EXPECT_LT((faces - Um * unit.refValue()).cwiseAbs().maxCoeff(), 1e-14) << "step " << step;
+        double inflow = 0.0, unitInflow = 0.0; // the flux through the inlet is Um times the unit profile's
+        for (Label f = mesh.patches()[left].start; f < mesh.patches()[left].end(); ++f) {
+            inflow -= flow->phi()[f];
+            unitInflow -= unit.refValue().row(f - mesh.patches()[left].start).dot(mesh.faceAreas()[f].transpose());
+        }
+        EXPECT_NEAR(inflow, Um * unitInflow, 1e-14) << "step " << step;
+    }
+}
