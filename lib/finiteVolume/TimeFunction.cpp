@@ -43,6 +43,22 @@ const foam::Dict& requireCoeffs(const foam::Dict* coeffs, foam::TokenReader& r, 
     return *coeffs;
 }
 
+/// A list of pairs `((a b) (a b) ...)`, at least one; readPair reads the inside of each.
+template <class ReadPair>
+void readPairs(foam::TokenReader& r, const char* whenEmpty, ReadPair&& readPair) {
+    r.expectPunct('(');
+    bool any = false;
+    while (!r.peek().isPunct(')')) {
+        r.expectPunct('(');
+        readPair();
+        r.expectPunct(')');
+        any = true;
+    }
+    r.expectPunct(')');
+    if (!any)
+        throw r.error(whenEmpty);
+}
+
 class Constant : public TimeFunction {
 public:
     explicit Constant(Value v) : v_(std::move(v)) {}
@@ -56,20 +72,14 @@ private:
 class Table : public TimeFunction {
 public:
     Table(foam::TokenReader& r, int nComponents) {
-        r.expectPunct('(');
-        while (!r.peek().isPunct(')')) {
-            r.expectPunct('(');
+        readPairs(r, "a table needs at least one (time value) pair", [&] {
             const double t = r.readScalar();
             if (!std::isfinite(t) || (!times_.empty() && t <= times_.back()))
                 throw r.error(fmt::format("table times must be finite and increasing; {} follows {}", t,
                                           times_.empty() ? 0.0 : times_.back()));
             times_.push_back(t);
             values_.push_back(finiteValue(r, nComponents));
-            r.expectPunct(')');
-        }
-        r.expectPunct(')');
-        if (times_.empty())
-            throw r.error("a table needs at least one (time value) pair");
+        });
     }
     Value value(double t) const override {
         if (t <= times_.front())
@@ -90,18 +100,12 @@ private:
 class Polynomial : public TimeFunction {
 public:
     Polynomial(foam::TokenReader& r, int nComponents) {
-        r.expectPunct('(');
-        while (!r.peek().isPunct(')')) {
-            r.expectPunct('(');
+        readPairs(r, "a polynomial needs at least one (coefficient exponent) pair", [&] {
             coefficients_.push_back(finiteValue(r, nComponents));
             exponents_.push_back(r.readScalar());
             if (!std::isfinite(exponents_.back()))
                 throw r.error("the exponent must be finite");
-            r.expectPunct(')');
-        }
-        r.expectPunct(')');
-        if (coefficients_.empty())
-            throw r.error("a polynomial needs at least one (coefficient exponent) pair");
+        });
     }
     Value value(double t) const override {
         Value v = Value::Zero(coefficients_.front().size());
