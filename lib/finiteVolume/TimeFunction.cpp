@@ -132,7 +132,6 @@ public:
                 throw c.error("markSpace", "markSpace must be positive");
             markShare_ = markSpace / (1.0 + markSpace);
         }
-        c.checkAllRead();
     }
     Value value(double t) const override {
         const double phase = frequency_ * (t - t0_);
@@ -176,7 +175,6 @@ TimeFunctionRegistry& timeFunctions() {
         r.add("constant", [](foam::TokenReader& rest, const foam::Dict* coeffs, int nc) {
             if (coeffs) { // the dictionary form: `key { type constant; value 1.5; }`
                 Value v = coefficient(*coeffs, "value", nc);
-                coeffs->checkAllRead();
                 return std::make_unique<Constant>(std::move(v));
             }
             return std::make_unique<Constant>(finiteValue(rest, nc));
@@ -206,7 +204,8 @@ TimeFunctionEntry readTimeFunction(const foam::Dict& d, const std::string& key, 
         const std::string type = none.readWord();
         none.expectEnd();
         e.function = timeFunctions().create(type, sub.location("type"), none, &sub, nComponents);
-        e.entries.emplace_back(key, dictText(sub)); // after the factory checked which keys it read
+        sub.checkAllRead(); // before dictText, which reads every key
+        e.entries.emplace_back(key, dictText(sub));
         return e;
     }
     e.entries.emplace_back(key, entryText(d, key));
@@ -221,12 +220,14 @@ TimeFunctionEntry readTimeFunction(const foam::Dict& d, const std::string& key, 
     const std::string type = r.readWord();
     const std::string coeffsKey = key + "Coeffs";
     std::optional<foam::Dict> coeffs;
-    if ((type == "sine" || type == "square") && d.isDict(coeffsKey))
+    if (d.isDict(coeffsKey))
         coeffs = d.subDict(coeffsKey);
     e.function = timeFunctions().create(type, r.location(), r, coeffs ? &*coeffs : nullptr, nComponents);
     r.expectEnd();
-    if (coeffs)
+    if (coeffs) {
+        coeffs->checkAllRead(); // a type that takes no coefficients read none of them
         e.entries.emplace_back(coeffsKey, dictText(*coeffs));
+    }
     return e;
 }
 

@@ -122,3 +122,9 @@ TEST(TimeFunction, ConditionsFollowTheirFunctionAndWriteItBack) {
     const foam::Dict again = foam::Dict::parse(written, "1/U");
     EXPECT_NEAR(readTimeFunction(again, "uniformValue", 3).function->value(1.5)[1], -1.0, 1e-14);
 }
+
+TEST(TimeFunction, CoefficientsOfATypeThatTakesNoneAreAnError) {
+    const std::string e = errorOf("Um table ((0 1) (1 2));\nUmCoeffs { amplitude 1; }");
+    EXPECT_NE(e.find("0/U:2"), std::string::npos) << e;
+    EXPECT_NE(e.find("amplitude"), std::string::npos) << e;
+}
