@@ -62,6 +62,15 @@ std::vector<std::pair<std::string, YAML::Node>> expandLayout(const Dictionary& i
     return layouts;
 }
 
+/// The `states` of a sweep dictionary or of one of its layout items (`fallback` when absent), checked.
+std::vector<std::string> readStates(const Dictionary& d, const std::vector<std::string>& fallback) {
+    std::vector<std::string> states = d.getOr<std::vector<std::string>>("states", fallback);
+    for (const std::string& s : states)
+        if (s != "dynamicFeature" && s != "vanilla")
+            throw d.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
+    return states;
+}
+
 std::string entryName(const std::string& layout, const std::string& parameter, const std::string& state, long seed) {
     std::string p = parameter;
     p.erase(std::remove(p.begin(), p.end(), ' '), p.end());
@@ -297,16 +306,10 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
     plan.episodes = d.getOr<long>("episodes", 0);
     plan.evaluationActions = d.getOr<long>("evaluationActions", 0);
     const int repeats = d.getAtLeastOr<int>("repeats", 1, 1);
-    std::vector<std::string> states = d.getOr<std::vector<std::string>>("states", {"dynamicFeature"});
-    for (const std::string& s : states)
-        if (s != "dynamicFeature" && s != "vanilla")
-            throw d.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
+    const std::vector<std::string> states = readStates(d, {"dynamicFeature"});
     for (const Dictionary& item : d.dictList("layouts")) {
         // an item may narrow the sweep's states and repeats for its own layouts
-        const std::vector<std::string> itemStates = item.getOr<std::vector<std::string>>("states", states);
-        for (const std::string& s : itemStates)
-            if (s != "dynamicFeature" && s != "vanilla")
-                throw item.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
+        const std::vector<std::string> itemStates = readStates(item, states);
         const int itemRepeats = item.getAtLeastOr<int>("repeats", repeats, 1);
         for (const auto& [parameter, node] : expandLayout(item)) {
             const std::string yaml = emit(node);
