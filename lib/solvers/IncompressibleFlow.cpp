@@ -30,6 +30,8 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
         throw InputError(fmt::format("unknown fluxInterpolation '{}'; valid choices are: consistent, timeStepScaled",
                                      settings_.fluxInterpolation));
     consistent_ = settings_.fluxInterpolation == "consistent";
+    if (!(settings_.rhieChowScale > 0.0) || !std::isfinite(settings_.rhieChowScale))
+        throw InputError(fmt::format("rhieChowScale must be positive and finite, not {}", settings_.rhieChowScale));
     U_.checkConditions();
     p_.checkConditions();
     for (int d = 0; d < 3; ++d)
@@ -193,13 +195,16 @@ void IncompressibleFlow::updateCellTimeScales() {
             sumAbsPhi_[own[b.face]] += std::abs(phi_[b.face]);
         fluxSumsCurrent_ = true;
     }
-    // τ_P = V_P / A'_P, A'_P = Σ_f ν a_f + ½ Σ_f |φ_f|: the diagonal of the momentum operator without its
+    // τ_P = s V_P / A'_P, A'_P = Σ_f ν a_f + ½ Σ_f |φ_f|: the diagonal of the momentum operator without its
     // time derivative (diffusion, and convection as an upwind scheme would have it): how long the cell takes
     // to exchange momentum with its neighbours.  It has no Δt in it, so neither has the steady smoothing τ RC.
+    // s = rhieChowScale: the smoothing is a consistent error term, and how much of it a mesh tolerates
+    // differs (docs/validation.md measures the lift amplitude against s).
     cellTimeScale_.resize(n);
+    const double scale = settings_.rhieChowScale;
     for (Label P = 0; P < n; ++P) {
         const double diagonal = viscousDiagonal_[P] + 0.5 * sumAbsPhi_[P];
-        cellTimeScale_[P] = diagonal > 0.0 ? mesh_.cellVolumes()[P] / diagonal : 1e300;
+        cellTimeScale_[P] = diagonal > 0.0 ? scale * mesh_.cellVolumes()[P] / diagonal : 1e300;
     }
 }
 

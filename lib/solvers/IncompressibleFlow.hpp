@@ -57,6 +57,7 @@ struct IncompressibleFlowSettings {
     GradientScheme gradient = GradientScheme::leastSquares;
     int nNonOrthogonalCorrectors = 0;  // extra pressure solves for the non-orthogonal correction
     std::string fluxInterpolation = "consistent"; // consistent | timeStepScaled (see above)
+    double rhieChowScale = 1.0;        // consistent: the steady smoothing is rhieChowScale × τ RC
     LinearSolverSettings pressureSolver;
     LinearSolverSettings velocitySolver;
     double maxCourant = 5.0;           // a larger Courant number stops the run as diverged

@@ -294,6 +294,11 @@ TEST(CylinderFoamDRLInputErrors, NonsenseRangesAreRefusedNamingFileLineAndKey) {
         {"system/controlDict", "endTime: 0.01", "endTime: .inf", "system/controlDict:5:endTime: expected a finite"},
         {"system/controlDict", "deltaT: 5.0e-4", "deltaT: 1e-300", "system/controlDict:6:deltaT: deltaT 1e-300 makes"},
         {"system/fvSolution", "maxCourant: 5", "maxCourant: .nan", "system/fvSolution:12:projection.maxCourant"},
+        {"system/fvSolution", "maxCourant: 5", "rhieChowScale: 0\n  maxCourant: 5",
+         "system/fvSolution:12:projection.rhieChowScale"},
+        {"system/fvSolution", "fluxInterpolation: consistent",
+         "fluxInterpolation: timeStepScaled\n  rhieChowScale: 0.5",
+         "system/fvSolution:12:projection.rhieChowScale: scales the smoothing of `fluxInterpolation: consistent` only"},
         {"0/U", "Um              1.5;", "Um              nan;", "0/U:22:boundaryField.inlet.Um: expected a finite"},
     };
     for (const Edit& e : edits) {

@@ -22,10 +22,11 @@ struct SteadyResult {
     double time = 0.0, cd = 0.0, cl = 0.0; // the last row of coefficient.dat
 };
 
-SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpolation) {
+SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpolation,
+                       const std::string& rhieChowScale = "") {
     RunResult mesher;
-    const fs::path dir =
-        coarseTutorialCopy("steady_" + fluxInterpolation + "_" + deltaT + "_" + std::to_string(::getpid()), mesher);
+    const fs::path dir = coarseTutorialCopy(
+        "steady_" + fluxInterpolation + rhieChowScale + "_" + deltaT + "_" + std::to_string(::getpid()), mesher);
     EXPECT_EQ(mesher.status, 0) << mesher.output;
     substituteInFile(dir / "0/U", "Um              1.5;", "Um              0.3;");
     substituteInFile(dir / "system/controlDict", "magUInf: 1 ", "magUInf: 0.2 ");
@@ -34,6 +35,8 @@ SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpo
     substituteInFile(dir / "system/controlDict", "deltaT: 5.0e-4", "deltaT: " + deltaT);
     substituteInFile(dir / "system/controlDict", "writeInterval: 1 ", "writeInterval: 100 ");
     substituteInFile(dir / "system/fvSolution", "fluxInterpolation: consistent", "fluxInterpolation: " + fluxInterpolation);
+    if (!rhieChowScale.empty())
+        substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "rhieChowScale: " + rhieChowScale + "\n  maxCourant: 5");
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("steady: max |du/dt|"), std::string::npos) << r.output;
@@ -60,6 +63,17 @@ TEST(SteadyState, ForcesDoNotDependOnTheTimeStep) {
     EXPECT_LT(a.time, 60.0); // stopped when steady, not at endTime
     EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
     EXPECT_NEAR(a.cl, b.cl, 2e-6 * a.cd);
+}
+
+// Less smoothing (a quarter of τ RC) moves the steady state, but it stays free of Δt.
+TEST(SteadyState, AScaledSmoothingStaysFreeOfTheTimeStep) {
+    const SteadyResult a = steadyRun("4.0e-3", "consistent", "0.25"), b = steadyRun("2.0e-3", "consistent", "0.25");
+    const SteadyResult full = steadyRun("4.0e-3", "consistent");
+    std::printf("rhieChowScale 0.25, dt 4e-3 / 2e-3: Cd %.8f / %.8f, Cl %.8f / %.8f (scale 1: Cd %.8f)\n", a.cd, b.cd,
+                a.cl, b.cl, full.cd);
+    EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
+    EXPECT_NEAR(a.cl, b.cl, 2e-6 * a.cd);
+    EXPECT_GT(std::abs(a.cd - full.cd), 1e-4 * a.cd); // the key does reach the solver
 }
 
 TEST(SteadyState, TimeStepScaledSmoothingMovesTheSteadyState) {
