@@ -155,7 +155,8 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
                 functions->ignore(name);
                 continue;
             }
-            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, case_.root(), &flow_->U()};
+            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, case_.root(), &flow_->U(),
+                                      timeDir, startTime_};
             functions_.push_back(functionObjects().create(type, fd.location("type"), name, fd, ctx));
             if (auto* fc = dynamic_cast<ForceCoeffs*>(functions_.back().get()); fc && !forces_) {
                 forces_ = fc;
@@ -206,6 +207,8 @@ void FlowCase::writeTime() const {
         if (flow_->hasPressureIncrement()) // the correctors' start, and the pressure the function objects read
             writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(), kinematicPressureDimensions,
                            partial / "pressureIncrement", name);
+        for (const auto& f : functions_)
+            f->write(partial, name);
     } catch (const IOError&) { // a full disk: leave no half-written folder behind
         std::error_code ignored;
         std::filesystem::remove_all(partial, ignored);

@@ -135,7 +135,7 @@ void writeVolField(const VolField& field, const std::filesystem::path& file, con
 
 void writeCellField(const PolyMesh& mesh, const std::string& name, const Eigen::MatrixXd& values,
                     const foam::Dimensions& dimensions, const std::filesystem::path& file,
-                    const std::string& location) {
+                    const std::string& location, const Eigen::MatrixXd* boundaryValues) {
     foam::Writer w;
     w.header({.className = fieldClass(static_cast<int>(values.cols())), .location = location, .object = name});
     w.dimensions("dimensions", dimensions);
@@ -147,7 +147,8 @@ void writeCellField(const PolyMesh& mesh, const std::string& name, const Eigen::
         if (patch.type != "empty") {
             Eigen::MatrixXd b(patch.size, values.cols());
             for (Label i = 0; i < patch.size; ++i)
-                b.row(i) = values.row(mesh.owner()[patch.start + i]);
+                b.row(i) = boundaryValues ? boundaryValues->row(patch.start + i - mesh.nInternalFaces())
+                                          : values.row(mesh.owner()[patch.start + i]);
             writeValues(w, "value", b);
         }
         w.endDict();
@@ -166,6 +167,34 @@ Eigen::MatrixXd readCellField(const std::filesystem::path& file, const std::stri
     Eigen::MatrixXd m = readInternal(d, mesh, nComponents);
     d.checkAllRead();
     return m;
+}
+
+CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& file, const std::string& name,
+                                                const PolyMesh& mesh, int nComponents,
+                                                const foam::Dimensions& dimensions) {
+    const foam::Dict d = foam::Dict::readFile(file);
+    checkHeader(d, name, nComponents);
+    checkDimensions(d, name, dimensions);
+    CellAndBoundaryValues out{readInternal(d, mesh, nComponents),
+                              Eigen::MatrixXd::Zero(mesh.nFaces() - mesh.nInternalFaces(), nComponents)};
+    const foam::Dict bf = d.subDict("boundaryField");
+    for (const Patch& patch : mesh.patches()) {
+        const foam::Dict pd = bf.subDict(patch.name);
+        pd.ignore("type");
+        if (patch.type == "empty")
+            continue;
+        const Label row = patch.start - mesh.nInternalFaces();
+        if (nComponents == 1) {
+            const std::vector<Scalar> v = pd.scalarField("value", patch.size);
+            out.boundary.col(0).segment(row, patch.size) = Eigen::Map<const Eigen::VectorXd>(v.data(), patch.size);
+        } else {
+            const std::vector<Vector> v = pd.vectorField("value", patch.size);
+            for (Label i = 0; i < patch.size; ++i)
+                out.boundary.row(row + i) = v[i].transpose();
+        }
+    }
+    d.checkAllRead();
+    return out;
 }
 
 } // namespace dfdrl

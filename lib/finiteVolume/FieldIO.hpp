@@ -24,14 +24,22 @@ VolField readVolField(const std::filesystem::path& file, const std::string& name
 /// Writes the field; `location` is the time folder's name (the header's location).
 void writeVolField(const VolField& field, const std::filesystem::path& file, const std::string& location);
 
-/// Writes cell values only (a field without conditions, e.g. vorticity or old-time data) with
-/// calculated patches so that post-processors read it.
+/// Writes cell values of a field without conditions (e.g. vorticity, old-time data or a mean) with
+/// calculated patches so that post-processors read it.  The patches hold `boundaryValues` (rows as
+/// VolField::boundary()) when given, else their cells' values.
 void writeCellField(const PolyMesh& mesh, const std::string& name, const Eigen::MatrixXd& values,
                     const foam::Dimensions& dimensions, const std::filesystem::path& file,
-                    const std::string& location);
+                    const std::string& location, const Eigen::MatrixXd* boundaryValues = nullptr);
 /// Reads what writeCellField wrote (internalField only), checking the header and dimensions as readVolField.
 Eigen::MatrixXd readCellField(const std::filesystem::path& file, const std::string& name, const PolyMesh& mesh,
                               int nComponents, const foam::Dimensions& dimensions);
+/// The same with the patches' values (rows as VolField::boundary(); those of empty patches 0).
+struct CellAndBoundaryValues {
+    Eigen::MatrixXd cells, boundary;
+};
+CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& file, const std::string& name,
+                                                const PolyMesh& mesh, int nComponents,
+                                                const foam::Dimensions& dimensions);
 
 } // namespace dfdrl
 

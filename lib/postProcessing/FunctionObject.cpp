@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "io/AtomicFile.hpp"
+#include "postProcessing/FieldAverage.hpp"
 #include "postProcessing/ForceCoeffs.hpp"
 #include "postProcessing/Probes.hpp"
 #include "postProcessing/SensorLayout.hpp"
@@ -51,6 +52,9 @@ void registerStandardFunctionObjects(FunctionObjectRegistry& r) {
     });
     r.add("probes", [](const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx) {
         return std::make_unique<Probes>(name, d, ctx);
+    });
+    r.add("fieldAverage", [](const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx) {
+        return std::make_unique<FieldAverage>(name, d, ctx);
     });
     r.add("sensors", [](const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx) {
         return std::make_unique<Sensors>(name, d, ctx);

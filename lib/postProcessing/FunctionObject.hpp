@@ -30,6 +30,9 @@ public:
     const std::string& name() const { return name_; }
     /// Called after each time step (and once for the initial state).
     virtual void execute(const FlowView& flow) = 0;
+    /// Adds what the function keeps across restarts to the time folder being written (timeDir,
+    /// named timeName); most keep nothing.
+    virtual void write(const std::filesystem::path& timeDir, const std::string& timeName) const {}
 
 private:
     std::string name_;
@@ -56,6 +59,8 @@ struct FunctionObjectContext {
     const PolyMesh& mesh;
     std::filesystem::path caseDir; // for settings under constant/
     const VolField* U = nullptr;     // the velocity, whose conditions (e.g. jets) a function may report on
+    std::filesystem::path startTimeDir{}; // the time folder the run starts from (what write() left there)
+    double startTime = 0.0;
 };
 
 /// A function object's name names its output folder (postProcessing/<name>), so it must be a word:
@@ -66,7 +71,7 @@ void checkFunctionObjectName(const Dictionary& functions, const std::string& nam
 using FunctionObjectRegistry =
     Registry<FunctionObject, const std::string&, const Dictionary&, const FunctionObjectContext&>;
 FunctionObjectRegistry& functionObjects();
-/// forceCoeffs, probes, sensors.
+/// forceCoeffs, probes, sensors, fieldAverage.
 void registerStandardFunctionObjects(FunctionObjectRegistry& registry);
 
 } // namespace dfdrl

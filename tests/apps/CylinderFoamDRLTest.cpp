@@ -135,6 +135,25 @@ TEST(CylinderFoamDRL, RestartMidTableOfTheInflowContinuesBitForBit) {
     EXPECT_NE(written.find("table ( ( 0 1.2 ) ( 0.015 1.5 ) ( 1 1.5 ) );"), std::string::npos) << written;
 }
 
+// Time averages (fieldAverage, from t = 0.005) are written with each time and continue bit for bit after a
+// restart; the means of the written time differ from its instantaneous fields.
+TEST(CylinderFoamDRL, FieldAverageContinuesBitForBitAfterARestart) {
+    expectRestartContinuesBitForBit("fieldAverage", [](const fs::path& dir) {
+        std::ofstream(dir / "system/controlDict", std::ios::app)
+            << "  fieldAverage1:\n    type: fieldAverage\n    fields: [U, p]\n    timeStart: 0.005\n";
+    });
+    const fs::path straight = fs::temp_directory_path() / "dfdrl_fieldAverageStraight";
+    const fs::path restarted = fs::temp_directory_path() / "dfdrl_fieldAverageRestarted";
+    for (const char* file : {"0.021/UMean", "0.021/pMean", "0.021/uniform/functionObjects/fieldAverage1"}) {
+        ASSERT_TRUE(fs::exists(straight / file)) << file;
+        EXPECT_TRUE(readFile(straight / file) == readFile(restarted / file)) << file << " differs";
+    }
+    EXPECT_TRUE(fs::exists(restarted / "0.0105/UMean"));
+    EXPECT_NE(readFile(straight / "0.021/uniform/functionObjects/fieldAverage1").find("U: 0.016"), std::string::npos)
+        << readFile(straight / "0.021/uniform/functionObjects/fieldAverage1");
+    EXPECT_NE(readFile(straight / "0.021/UMean"), readFile(straight / "0.021/U"));
+}
+
 // A run that diverges stops with the time, the cell and the Courant number, exits non-zero, and
 // leaves the time folders written before it complete (none half-written for the failed step).
 TEST(CylinderFoamDRL, DivergenceStopsTheRunAndKeepsTheLastGoodTime) {

@@ -160,6 +160,14 @@ class DfPlotTest(unittest.TestCase):
         self.plots("vorticity", case, "-range", "30")
         self.plots("vorticity", case, "-window", "0.2,0.8", "-time", "1")
 
+    def test_meanVorticityFromUMean(self):
+        """-mean draws ω of the UMean that fieldAverage writes, and names the file when it is missing."""
+        case = fixtures.boxCase(self.dir)
+        self.assertFails(self.run_dfPlot("vorticity", "-case", case, "-mean"), os.path.join(case, "<time>", "UMean"))
+        with open(os.path.join(case, "1", "UMean"), "w") as f:
+            f.write(fixtures.read(os.path.join(case, "1", "U")).replace("object      U;", "object      UMean;"))
+        self.plots("vorticity", case, "-mean")
+
     def test_allPlotsOfATrainedCase(self):
         case = fixtures.trainingCase(self.dir)
         fixtures.boxMesh(case)

@@ -8,7 +8,7 @@
     dfPlot forces    [-case DIR] [-controlled FILE] [-uncontrolled FILE] [-from T] [-to T] [-lead T]
     dfPlot psd       [-case DIR] [-controlled FILE] [-uncontrolled FILE] [-StMax S]
     dfPlot sweep     [-case DIR] [-summary FILE]
-    dfPlot vorticity [-case DIR] [-time T] [-evaluation] [-range W] [-window X0,X1[,Y0,Y1]]
+    dfPlot vorticity [-case DIR] [-time T] [-mean] [-evaluation] [-range W] [-window X0,X1[,Y0,Y1]]
     dfPlot all       [-case DIR]          # every plot the case's files allow, into DIR/plots/
 
 Common options: -case DIR (default: the current folder), -output FILE (default DIR/plots/<plot>.png),
@@ -1325,11 +1325,14 @@ def plotVorticity(args):
     wanted = args.get("time", None)
     if wanted not in (None, "latestTime") and not isNumber(wanted):
         raise UsageError(f"option -time: '{wanted}' is neither a time nor latestTime")
-    panels = [(caseDir, pickTime(caseDir, wanted), "")]
+    field = "UMean" if args.has("mean") else "U"  # ω of the mean velocity is the mean ω (ω is linear in U)
+    mean = "mean, " if args.has("mean") else ""
+    panels = [(caseDir, pickTime(caseDir, wanted, field), mean)]
     if args.has("evaluation"):
         evaluation = os.path.join(caseDir, "evaluation")
-        panels[0] = (caseDir, panels[0][1], "uncontrolled, ")
-        panels.append((evaluation, pickTime(evaluation, args.get("evaluationTime", None)), "controlled (evaluation), "))
+        panels[0] = (caseDir, panels[0][1], "uncontrolled, " + mean)
+        panels.append((evaluation, pickTime(evaluation, args.get("evaluationTime", None), field),
+                       "controlled (evaluation), " + mean))
     limit = args.number("range", 50.0)
     if not limit > 0:
         raise UsageError(f"option -range: must be positive, not {limit:g}")
@@ -1341,7 +1344,7 @@ def plotVorticity(args):
         if key not in meshes:
             meshes[key] = Mesh2D(folder)
         mesh = meshes[key]
-        U, bf = readVelocity(os.path.join(folder, time, "U"), mesh)
+        U, bf = readVelocity(os.path.join(folder, time, field), mesh)
         fields.append((mesh, vorticity(mesh, U, bf), f"{what}t = {time} s"))
 
     mesh = fields[0][0]
@@ -1461,6 +1464,7 @@ PLOTS = {
         ("summary", "FILE", "the sweep's table (default: <case>/sweep/summary.dat)")]),
     "vorticity": (plotVorticity, "Vorticity ω_z of a written time on the mesh's cells.", [
         ("time", "T", "the written time (default: latestTime)"),
+        ("mean", None, "the time average: ω of UMean, which the fieldAverage function object writes"),
         ("evaluation", None, "a second panel: <case>/evaluation at its latest time (the controlled flow)"),
         ("evaluationTime", "T", "the evaluation's time for -evaluation (default: latestTime)"),
         ("range", "W", "colour scale ±W 1/s; beyond it the colour saturates (default: 50)"),
