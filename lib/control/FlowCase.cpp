@@ -75,7 +75,12 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd, const Dicti
     const Dictionary schemes = Dictionary::readFile(cd.system("fvSchemes"));
     const Dictionary grad = schemes.subDict("gradSchemes");
     s.gradient = gradientSchemeFromName(grad.getChoice("default", {"leastSquares", "Gauss linear"}));
-    s.convection = schemes.subDict("divSchemes").getChoice("div(phi,U)", {"linear", "linearUpwind"});
+    const Dictionary div = schemes.subDict("divSchemes");
+    try {
+        s.convection = ConvectionScheme::parse(div.get<std::string>("div(phi,U)"));
+    } catch (const InputError& e) {
+        throw div.error("div(phi,U)", e.what());
+    }
     schemes.checkAllRead();
 
     const Dictionary solution = Dictionary::readFile(cd.system("fvSolution"));
@@ -228,7 +233,7 @@ std::vector<std::string> FlowCase::describe() const {
     lines.push_back(fmt::format("time        : {:g} -> {:g}, deltaT {:g} ({} steps), write every {:g}", startTime_,
                                 control_.endTime, s.deltaT, stepsToRun(), control_.writeInterval));
     lines.push_back(fmt::format("physics     : nu {:g}", s.nu));
-    lines.push_back(fmt::format("schemes     : div(phi,U) {}, grad {}", s.convection,
+    lines.push_back(fmt::format("schemes     : div(phi,U) {}, grad {}", s.convection.name(),
                                 s.gradient == GradientScheme::leastSquares ? "leastSquares" : "Gauss linear"));
     lines.push_back(fmt::format("solvers     : {}", flow_->describeSolvers()));
     lines.push_back(fmt::format("projection  : nNonOrthogonalCorrectors {}, fluxInterpolation {}{}, maxCourant {:g}",

@@ -23,9 +23,6 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
       dp_("dp", mesh, 1, p_.dimensions()), pressureNow_("p", mesh, 1, p_.dimensions()), phi_(Eigen::VectorXd::Zero(mesh.nFaces())), reconstruction_(geo_) {
     if (U_.nComponents() != 3 || p_.nComponents() != 1)
         throw Error("IncompressibleFlow: U must be a vector field and p a scalar field");
-    if (settings_.convection != "linear" && settings_.convection != "linearUpwind")
-        throw InputError(fmt::format("unknown convection scheme '{}'; valid choices are: linear, linearUpwind",
-                                     settings_.convection));
     if (settings_.fluxInterpolation != "consistent" && settings_.fluxInterpolation != "timeStepScaled")
         throw InputError(fmt::format("unknown fluxInterpolation '{}'; valid choices are: consistent, timeStepScaled",
                                      settings_.fluxInterpolation));
@@ -262,7 +259,7 @@ const VolField& IncompressibleFlow::pressureAtVelocityTime() const {
     return pressureNow_;
 }
 
-template <bool upwind, int NC>
+template <ConvectionKind K, int NC>
 void IncompressibleFlow::explicitFaceTerms() {
     const auto& own = mesh_.owner();
     const Label nI = mesh_.nInternalFaces();
@@ -290,20 +287,27 @@ void IncompressibleFlow::explicitFaceTerms() {
         sums[NC + i] = rhsU_.col(comps[i]).data();
         fluxSign[i] = fluxSign[NC + i] = -1.0;
     }
+    const double limiterK = settings_.convection.k;
     accumulateFaceSums<2 * NC>(mesh_, sums, fluxSign, [&](Label f, Label P, Label N, double* v) {
-        const double phiF = phi_[f], wF = w[f], aF = gammaCompact * a[f];
+        const double phiF = phi_[f], aF = gammaCompact * a[f];
+        const bool fromP = phiF >= 0.0;
+        const Label C = fromP ? P : N, D = fromP ? N : P;
+        double uP[NC], uN[NC], uf[NC];
+        const double* gC[NC];
         for (int i = 0; i < NC; ++i) {
-            const double uP = u[i][P], uN = u[i][N];
-            double uf;
-            if constexpr (upwind) { // upwind value extrapolated with the upwind cell's gradient
-                const Label up = phiF >= 0 ? P : N;
-                const Eigen::Map<const Vector> g(gradU_.data() + up * gradU_.cols() + 3 * comps[i]);
-                uf = (up == P ? uP : uN) + g.dot(Cf[f] - Cc[up]);
-            } else {
-                uf = wF * uP + (1.0 - wF) * uN;
-            }
-            v[i] = phiF * uf;
-            v[NC + i] = aF * (uN - uP);
+            uP[i] = u[i][P];
+            uN[i] = u[i][N];
+            gC[i] = gradU_.data() + C * gradU_.cols() + 3 * comps[i]; // read only by schemes that need it
+        }
+        Vector toFace = Vector::Zero(), d = Vector::Zero(); // the geometry only the upwind-biased schemes use
+        if constexpr (K != ConvectionKind::linear) {
+            toFace = Cf[f] - Cc[C];
+            d = Cc[D] - Cc[C];
+        }
+        convectedFaceValue<K, NC>(uP, uN, w[f], fromP, gC, toFace, d, limiterK, uf);
+        for (int i = 0; i < NC; ++i) {
+            v[i] = phiF * uf[i];
+            v[NC + i] = aF * (uN[i] - uP[i]);
         }
     });
     // The non-orthogonal diffusion is explicit: it joins the convection term (as −ν k_f·(∇u)_f) so that
@@ -348,6 +352,16 @@ void IncompressibleFlow::explicitFaceTerms() {
     }
 }
 
+template <ConvectionKind K>
+void IncompressibleFlow::explicitFaceTermsFor(std::size_t nComponents) {
+    if (nComponents == 1)
+        explicitFaceTerms<K, 1>();
+    else if (nComponents == 2)
+        explicitFaceTerms<K, 2>();
+    else
+        explicitFaceTerms<K, 3>();
+}
+
 void IncompressibleFlow::predictVelocity() {
     const Label n = mesh_.nCells();
     const double dt = settings_.deltaT, nu = settings_.nu;
@@ -356,21 +370,23 @@ void IncompressibleFlow::predictVelocity() {
     // Explicit terms at tⁿ: convection (Adams–Bashforth) and half the diffusion.
     {
         ScopedTimer t(timers_["explicit terms"]);
-        // gradU_ holds ∇uⁿ where evaluateVelocityBoundary keeps it; linearUpwind needs it too.
-        const bool upwind = settings_.convection == "linearUpwind";
-        if (upwind && !keepVelocityGradient_)
+        // gradU_ holds ∇uⁿ where evaluateVelocityBoundary keeps it; the schemes other than linear need it too.
+        if (settings_.convection.needsGradient() && !keepVelocityGradient_)
             cellGradient(geo_, U_, settings_.gradient, gradU_);
         // conv_ = C(uⁿ); rhsU_ = ν/2 ∇²uⁿ with the non-orthogonal part of the implicit half lagged
         // to tⁿ (so ν in all)
-        switch (components_.size()) {
-        case 1:
-            upwind ? explicitFaceTerms<true, 1>() : explicitFaceTerms<false, 1>();
+        switch (settings_.convection.kind) {
+        case ConvectionKind::linear:
+            explicitFaceTermsFor<ConvectionKind::linear>(components_.size());
             break;
-        case 2:
-            upwind ? explicitFaceTerms<true, 2>() : explicitFaceTerms<false, 2>();
+        case ConvectionKind::linearUpwind:
+            explicitFaceTermsFor<ConvectionKind::linearUpwind>(components_.size());
             break;
-        default:
-            upwind ? explicitFaceTerms<true, 3>() : explicitFaceTerms<false, 3>();
+        case ConvectionKind::LUST:
+            explicitFaceTermsFor<ConvectionKind::LUST>(components_.size());
+            break;
+        case ConvectionKind::limitedLinearV:
+            explicitFaceTermsFor<ConvectionKind::limitedLinearV>(components_.size());
         }
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
         // the cells' pressure gradient of pⁿ⁻½, left by correct() (or setTime)

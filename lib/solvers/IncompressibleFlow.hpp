@@ -43,6 +43,7 @@
 
 #include "core/Timer.hpp"
 #include "fields/VolField.hpp"
+#include "finiteVolume/ConvectionScheme.hpp"
 #include "finiteVolume/FluxReconstruction.hpp"
 #include "finiteVolume/FvGeometry.hpp"
 #include "finiteVolume/Gradient.hpp"
@@ -53,7 +54,7 @@ namespace dfdrl {
 struct IncompressibleFlowSettings {
     double nu = 1e-3;
     double deltaT = 5e-4;
-    std::string convection = "linear"; // linear | linearUpwind
+    ConvectionScheme convection;       // linear (default), linearUpwind, LUST, limitedLinearV k
     GradientScheme gradient = GradientScheme::leastSquares;
     int nNonOrthogonalCorrectors = 0;  // extra pressure solves for the non-orthogonal correction
     std::string fluxInterpolation = "consistent"; // consistent | timeStepScaled (see above)
@@ -188,9 +189,11 @@ private:
     inline double nonOrthFlux(Label face, const CellGradients& grad, int component) const;
     // conv_ = C(uⁿ) = Σ_f φ_f u_f and rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
     // solved component, in one pass over the faces and one over the non-orthogonal ones
-    // (upwind: linearUpwind; NC: the number of solved components).
-    template <bool upwind, int NC>
+    // (K: the convection scheme; NC: the number of solved components).
+    template <ConvectionKind K, int NC>
     void explicitFaceTerms();
+    template <ConvectionKind K>
+    void explicitFaceTermsFor(std::size_t nComponents);
 
     const PolyMesh& mesh_;
     FvGeometry geo_;

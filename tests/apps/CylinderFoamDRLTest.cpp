@@ -313,6 +313,8 @@ TEST(CylinderFoamDRLInputErrors, NonsenseRangesAreRefusedNamingFileLineAndKey) {
         {"system/controlDict", "endTime: 0.01", "endTime: .inf", "system/controlDict:5:endTime: expected a finite"},
         {"system/controlDict", "deltaT: 5.0e-4", "deltaT: 1e-300", "system/controlDict:6:deltaT: deltaT 1e-300 makes"},
         {"system/fvSolution", "maxCourant: 5", "maxCourant: .nan", "system/fvSolution:12:projection.maxCourant"},
+        {"system/fvSchemes", "U\\): linear ", "U): limitedLinearV 2 ",
+         "system/fvSchemes:5:divSchemes.div(phi,U): limitedLinearV needs its coefficient k in (0, 1]"},
         {"system/fvSolution", "maxCourant: 5", "rhieChowScale: 0\n  maxCourant: 5",
          "system/fvSolution:12:projection.rhieChowScale"},
         {"system/fvSolution", "fluxInterpolation: consistent",

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "finiteVolume/StandardConditions.hpp"
@@ -32,7 +33,8 @@ test::VelocityField taylorGreen() {
 
 // The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), the settings' defaults otherwise.
 std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n, int refine,
-                                                    int nNonOrthogonalCorrectors = 0) {
+                                                    int nNonOrthogonalCorrectors = 0,
+                                                    const std::string& convection = "linear") {
     const test::VelocityField exact = taylorGreen();
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
@@ -46,6 +48,7 @@ std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n,
     settings.nu = nu;
     settings.deltaT = 0.2 / (n * refine); // Courant number ≈ 0.2 / refine
     settings.nNonOrthogonalCorrectors = nNonOrthogonalCorrectors;
+    settings.convection = ConvectionScheme::parse(convection);
     auto flow = std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
     flow->initialiseFluxes();
     const int steps = static_cast<int>(std::lround(0.5 / settings.deltaT));
@@ -65,9 +68,9 @@ PolyMesh box(int n, bool triangles, double distortion) {
 }
 
 // Max |u − u_exact| over the cells at t = 0.5.
-double taylorGreenError(int n, bool triangles, double distortion) {
+double taylorGreenError(int n, bool triangles, double distortion, const std::string& convection = "linear") {
     const PolyMesh mesh = box(n, triangles, distortion);
-    return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1), taylorGreen());
+    return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, 0, convection), taylorGreen());
 }
 
 // Temporal order at a fixed mesh: the velocity at t = 0.5 for Δt, Δt/2, Δt/4; the differences between
@@ -130,4 +133,20 @@ TEST(TaylorGreen, PressureAtTheVelocitysTimeIsSecondOrderInTime) {
                 "half a step behind\n", order(now), order(half));
     EXPECT_GT(order(now), 1.7);
     EXPECT_LT(order(half), 1.3);
+}
+
+// The upwind-biased schemes keep second order on the smooth vortex, in space and time together: the
+// limiter of limitedLinearV leaves the linear face value wherever the profile is smooth (r near 1).
+// Measured (uniform hexahedra, 16² → 32² → 64²): linearUpwind 2.34, 1.88; LUST 2.12, 1.90;
+// limitedLinearV 1 1.89, 1.86 (linear: 2.05, 1.91).
+TEST(TaylorGreen, ConvectionSchemesAreSecondOrderOnUniformHexes) {
+    for (const char* scheme : {"linearUpwind", "LUST", "limitedLinearV 1"}) {
+        const double e16 = taylorGreenError(16, false, 0.0, scheme);
+        const double e32 = taylorGreenError(32, false, 0.0, scheme);
+        const double e64 = taylorGreenError(64, false, 0.0, scheme);
+        std::printf("%s: errors %.4e, %.4e, %.4e: orders %.2f, %.2f\n", scheme, e16, e32, e64, std::log2(e16 / e32),
+                    std::log2(e32 / e64));
+        EXPECT_GT(std::log2(e16 / e32), 1.7) << scheme;
+        EXPECT_GT(std::log2(e32 / e64), 1.7) << scheme;
+    }
 }

@@ -17,6 +17,7 @@
 
 #include "core/Application.hpp"
 #include "core/Log.hpp"
+#include "finiteVolume/ConvectionScheme.hpp"
 #include "io/CaseDirectory.hpp"
 #include "io/Dictionary.hpp"
 #include "io/FoamWriter.hpp"
@@ -67,14 +68,17 @@ void writeControlDict(const CaseDirectory& cd, const fs::path& file) {
 /// (our Laplacians are always Gauss linear corrected).
 void writeFvSchemes(const CaseDirectory& cd, const fs::path& file) {
     const Dictionary ours = Dictionary::readFile(cd.system("fvSchemes"));
-    const std::string convection = ours.subDict("divSchemes").get<std::string>("div(phi,U)");
+    const ConvectionScheme convection =
+        ConvectionScheme::parse(ours.subDict("divSchemes").get<std::string>("div(phi,U)"));
+    const bool withGradient =
+        convection.kind == ConvectionKind::linearUpwind || convection.kind == ConvectionKind::LUST;
     const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> schemes{
         {"ddtSchemes", {{"default", "Euler"}}},
         {"gradSchemes", {{"default", ours.subDict("gradSchemes").get<std::string>("default")}}},
         {"divSchemes",
          {{"default", "none"},
           {"div(phi,U)",
-           convection == "linearUpwind" ? "Gauss linearUpwind grad(U)" : "Gauss " + convection}}},
+           "Gauss " + convection.name() + (withGradient ? " grad(U)" : "")}}},
         {"laplacianSchemes", {{"default", "Gauss linear corrected"}}},
         {"interpolationSchemes", {{"default", "linear"}}},
         {"snGradSchemes", {{"default", "corrected"}}},
