@@ -37,6 +37,19 @@ bool isConstraintType(const std::string& type) {
     return type == "empty" || type == "symmetry" || type == "symmetryPlane";
 }
 
+/// Calls f(patch, its dictionary) for every patch of d's boundaryField that carries values (not empty),
+/// for files written with calculated patches (a `type` and a `value`).
+template <class F>
+void forEachPatchValue(const foam::Dict& d, const PolyMesh& mesh, F&& f) {
+    const foam::Dict bf = d.subDict("boundaryField");
+    for (const Patch& patch : mesh.patches()) {
+        const foam::Dict pd = bf.subDict(patch.name);
+        pd.ignore("type");
+        if (patch.type != "empty")
+            f(patch, pd);
+    }
+}
+
 Eigen::MatrixXd readInternal(const foam::Dict& d, const PolyMesh& mesh, int nComponents) {
     const Label n = mesh.nCells();
     Eigen::MatrixXd m(n, nComponents);
@@ -177,12 +190,7 @@ CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& fil
     checkDimensions(d, name, dimensions);
     CellAndBoundaryValues out{readInternal(d, mesh, nComponents),
                               Eigen::MatrixXd::Zero(mesh.nFaces() - mesh.nInternalFaces(), nComponents)};
-    const foam::Dict bf = d.subDict("boundaryField");
-    for (const Patch& patch : mesh.patches()) {
-        const foam::Dict pd = bf.subDict(patch.name);
-        pd.ignore("type");
-        if (patch.type == "empty")
-            continue;
+    forEachPatchValue(d, mesh, [&](const Patch& patch, const foam::Dict& pd) {
         const Label row = patch.start - mesh.nInternalFaces();
         if (nComponents == 1) {
             const std::vector<Scalar> v = pd.scalarField("value", patch.size);
@@ -192,7 +200,7 @@ CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& fil
             for (Label i = 0; i < patch.size; ++i)
                 out.boundary.row(row + i) = v[i].transpose();
         }
-    }
+    });
     d.checkAllRead();
     return out;
 }
@@ -227,15 +235,10 @@ Eigen::VectorXd readFaceFlux(const PolyMesh& mesh, const std::filesystem::path& 
     Eigen::VectorXd phi = Eigen::VectorXd::Zero(mesh.nFaces());
     const std::vector<Scalar> internal = d.scalarField("internalField", mesh.nInternalFaces());
     std::copy(internal.begin(), internal.end(), phi.data());
-    const foam::Dict bf = d.subDict("boundaryField");
-    for (const Patch& patch : mesh.patches()) {
-        const foam::Dict pd = bf.subDict(patch.name);
-        pd.ignore("type");
-        if (patch.type == "empty")
-            continue;
+    forEachPatchValue(d, mesh, [&](const Patch& patch, const foam::Dict& pd) {
         const std::vector<Scalar> v = pd.scalarField("value", patch.size);
         std::copy(v.begin(), v.end(), phi.data() + patch.start);
-    }
+    });
     d.checkAllRead();
     return phi;
 }
