@@ -65,8 +65,6 @@ void expectWorkflowOutputs(const fs::path& dir, int episodes, const std::string&
         EXPECT_GT(fs::exists(dir / "plots" / png) ? fs::file_size(dir / "plots" / png) : 0u, 10000u) << png;
 }
 
-} // namespace
-
 TEST(Re100QuickTutorial, AllrunRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
     const fs::path dir = copyOfTutorial(fs::path(DFDRL_SOURCE_DIR) / "tutorials/cylinder2D/Re100-quick");
     const std::set<std::string> before = filesBelow(dir);
@@ -82,22 +80,23 @@ TEST(Re100QuickTutorial, AllrunRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
         fs::remove_all(dir);
 }
 
-TEST(Re100Tutorial, AllrunFromAnInstallRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
+/// The installed tutorial `name` as a user runs it, from the developed coarse flow (t = 4, which
+/// stands in for its mesh and uncontrolled run) with a training of two episodes of four actions:
+/// what is checked is its Allrun and its files.  `endTime`, `episodes`: the lines as shipped.
+void expectInstalledTutorialRuns(const std::string& name, const std::string& endTime, const std::string& episodes) {
     const fs::path prefix = installedPrefix();
-    const fs::path dir = copyOfTutorial(prefix / "share/dfdrl/tutorials/cylinder2D/Re100");
+    const fs::path dir = copyOfTutorial(prefix / "share/dfdrl/tutorials/cylinder2D" / name);
     const std::set<std::string> before = filesBelow(dir);
 
-    // The developed coarse flow (t = 4) stands in for the mesh and the 16 000 uncontrolled
-    // steps; a training of two episodes of four actions for the 75 minutes.
     const fs::path& developed = developedCase();
     for (const char* part : {"constant/polyMesh", "4", "postProcessing"})
         fs::copy(developed / part, dir / part, fs::copy_options::recursive);
-    substituteInFile(dir / "system/controlDict", "endTime: 8 ", "endTime: 4 ");
+    substituteInFile(dir / "system/controlDict", endTime, "endTime: 4 ");
     substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 4");
     substituteInFile(dir / "constant/agentProperties", "\\[512, 512\\]", "[16, 16]");
     substituteInFile(dir / "constant/agentProperties", "batchSize: 512", "batchSize: 4");
     substituteInFile(dir / "constant/agentProperties", "warmupSteps: 1000", "warmupSteps: 4");
-    substituteInFile(dir / "constant/agentProperties", "episodes: 200", "episodes: 2");
+    substituteInFile(dir / "constant/agentProperties", episodes, "episodes: 2 ");
 
     const RunResult r = allrun(dir, (prefix / "share/dfdrl/etc/bashrc").string());
     ASSERT_EQ(r.status, 0) << r.output;
@@ -107,8 +106,23 @@ TEST(Re100Tutorial, AllrunFromAnInstallRunsTheWholeWorkflowAndAllcleanRestoresTh
     ASSERT_EQ(run((dir / "Allclean").string()).status, 0);
     EXPECT_EQ(filesBelow(dir), before);
     fs::remove_all(prefix);
-    if (!HasFailure())
+    if (!::testing::Test::HasFailure())
         fs::remove_all(dir);
+}
+
+} // namespace
+
+TEST(Re100Tutorial, AllrunFromAnInstallRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
+    expectInstalledTutorialRuns("Re100", "endTime: 8 ", "episodes: 200 ");
+}
+
+// The higher Reynolds numbers of the paper's §4.3: the same workflow with their ν, Δt, action and plan.
+TEST(Re500Tutorial, AllrunFromAnInstallRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
+    expectInstalledTutorialRuns("Re500", "endTime: 20 ", "episodes: 400 ");
+}
+
+TEST(Re1000Tutorial, AllrunFromAnInstallRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
+    expectInstalledTutorialRuns("Re1000", "endTime: 20 ", "episodes: 600 ");
 }
 
 TEST(Re100QuickTutorial, AllrunWithoutApplicationsSaysWhereToFindThemInOneLine) {
