@@ -1,0 +1,50 @@
+// The case scripts of cases/cylinder2D-blockMesh as a user runs them (on a copy): `Allrun -meshOnly`
+// with -refine and -rhieChowScale makes the run folder from the tutorial, scales the blockMeshDict's
+// cell counts, puts the smoothing's scale into fvSolution, and meshes with OpenFOAM's blockMesh.
+// Skipped where blockMesh is not installed (etc/install-dependencies.sh --openfoam).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "AppTestSupport.hpp"
+
+namespace fs = std::filesystem;
+using namespace dfdrl::test;
+
+TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
+    if (run("command -v blockMesh").status != 0)
+        GTEST_SKIP() << "no blockMesh (etc/install-dependencies.sh --openfoam)";
+    // The scripts find the tutorial at ../../tutorials and blockMesh.sh at ..: the same layout, copied.
+    const fs::path root = fs::temp_directory_path() / ("dfdrl_blockMeshCase_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "cases");
+    const fs::path source = fs::path(DFDRL_SOURCE_DIR);
+    const fs::path caseDir = root / "cases/cylinder2D-blockMesh";
+    fs::create_directories(caseDir);
+    for (const char* part : {"Allrun", "Allclean", "Allrun.pimpleFoam", "README.md", "system", "openfoam"})
+        fs::copy(source / "cases/cylinder2D-blockMesh" / part, caseDir / part, fs::copy_options::recursive);
+    fs::copy(source / "cases/blockMesh.sh", root / "cases/blockMesh.sh");
+    fs::create_directory_symlink(source / "tutorials", root / "tutorials");
+
+    const RunResult r = run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() +
+                            " -meshOnly -refine 1.5 -rhieChowScale 0.5");
+    ASSERT_EQ(r.status, 0) << r.output;
+    const fs::path runDir = caseDir / "run.refine1.5.rhieChowScale0.5";
+    EXPECT_TRUE(fs::exists(runDir / "constant/polyMesh/owner")) << r.output;
+    EXPECT_NE(readFile(runDir / "system/fvSolution").find("projection:\n  rhieChowScale: 0.5\n"), std::string::npos)
+        << readFile(runDir / "system/fvSolution");
+    const std::string dict = readFile(runDir / "system/blockMeshDict");
+    EXPECT_NE(dict.find("nRing       42;"), std::string::npos) << dict; // 28 × 1.5
+    EXPECT_NE(readFile(runDir / "log.checkMesh").find("Mesh OK"), std::string::npos);
+    EXPECT_FALSE(fs::exists(runDir / "log.cylinderFoamDRL")); // -meshOnly
+
+    // An unknown option prints the usage and fails.
+    EXPECT_NE(run((caseDir / "Allrun").string() + " -nonsense").status, 0);
+    ASSERT_EQ(run((caseDir / "Allclean").string()).status, 0);
+    EXPECT_FALSE(fs::exists(runDir));
+    if (!HasFailure())
+        fs::remove_all(root);
+}
