@@ -90,6 +90,21 @@ TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
     EXPECT_TRUE(fs::exists(out / "postProcessing/forceCoeffs/spectrum/psd.dat"));
     const std::string forces = readFile(out / "postProcessing/forceCoeffs/4/coefficient.dat");
     EXPECT_NE(forces.find("Qstar_jet1"), std::string::npos);
+    // Time averages of the uncontrolled run stay behind; with fieldAverage in controlDict the
+    // evaluation's means cover the controlled run alone.
+    std::ofstream(dir / "system/controlDict", std::ios::app)
+        << "  fieldAverage1:\n    type: fieldAverage\n    fields: [U]\n";
+    fs::copy_file(dir / "4/U", dir / "4/UMean"); // as an uncontrolled run with fieldAverage leaves it
+    fs::create_directories(dir / "4/uniform/functionObjects");
+    std::ofstream(dir / "4/uniform/functionObjects/fieldAverage1") << "totalTime:\n  U: 4\n";
+    const RunResult averaged = app("dfEval", dir, "-actions 2");
+    ASSERT_EQ(averaged.status, 0) << averaged.output;
+    EXPECT_FALSE(fs::exists(out / "4/UMean"));
+    EXPECT_FALSE(fs::exists(out / "4/uniform"));
+    const std::string state = readFile(out / "4.05/uniform/functionObjects/fieldAverage1");
+    const std::size_t at = state.find("U: ");
+    ASSERT_NE(at, std::string::npos) << state;
+    EXPECT_NEAR(std::stod(state.substr(at + 3)), 0.05, 1e-12) << state; // two actions of 0.025
     // Its own folder (it carries dfEval's marker) is replaced by the next evaluation.
     const RunResult again = app("dfEval", dir, "-actions 2");
     ASSERT_EQ(again.status, 0) << again.output;
