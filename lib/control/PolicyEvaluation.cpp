@@ -1,12 +1,12 @@
 #include "control/PolicyEvaluation.hpp"
 
 #include <fstream>
-#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
 #include "io/AtomicFile.hpp"
 #include "io/OutputFolder.hpp"
+#include "postProcessing/FieldAverage.hpp"
 
 namespace dfdrl {
 
@@ -43,18 +43,7 @@ EvaluationCase prepareEvaluationCase(const std::filesystem::path& caseDir, const
     fs::copy(source.root() / "constant", result.dir / "constant", fs::copy_options::recursive);
     const std::string timeName = CaseDirectory::timeName(result.startTime, 8);
     fs::copy(source.root() / timeName, result.dir / timeName, fs::copy_options::recursive);
-    // The uncontrolled run's time averages (fieldAverage) stay behind: the controlled run averages afresh.
-    fs::remove_all(result.dir / timeName / "uniform/functionObjects");
-    if (fs::is_directory(result.dir / timeName / "uniform") && fs::is_empty(result.dir / timeName / "uniform"))
-        fs::remove(result.dir / timeName / "uniform");
-    std::vector<fs::path> means; // collected first: removing while iterating may skip entries
-    for (const auto& entry : fs::directory_iterator(result.dir / timeName)) {
-        const std::string file = entry.path().filename().string();
-        if (entry.is_regular_file() && file.size() > 4 && file.ends_with("Mean"))
-            means.push_back(entry.path());
-    }
-    for (const fs::path& file : means)
-        fs::remove(file);
+    FieldAverage::removeFrom(result.dir / timeName); // the controlled run averages afresh
 
     const std::string note = fmt::format("written by dfEval from {}", fs::absolute(caseDir).string());
     const double writeInterval = plan.writeInterval > 0 ? plan.writeInterval : result.endTime - result.startTime;

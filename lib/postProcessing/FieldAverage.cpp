@@ -46,15 +46,15 @@ FieldAverage::FieldAverage(const std::string& name, const Dictionary& d, const F
             if (m.field == f)
                 throw d.error("fields", fmt::format("'{}' is named twice", f));
         const int nc = f == "U" ? 3 : 1;
-        dimensions_.push_back(f == "U" ? velocityDimensions : kinematicPressureDimensions);
-        Mean m{f, Eigen::MatrixXd::Zero(mesh_.nCells(), nc), Eigen::MatrixXd::Zero(nBoundary, nc), 0.0};
+        Mean m{f, Eigen::MatrixXd::Zero(mesh_.nCells(), nc), Eigen::MatrixXd::Zero(nBoundary, nc), 0.0,
+               f == "U" ? velocityDimensions : kinematicPressureDimensions};
         // A restart continues the averages the start time holds; a field it lacks starts afresh.
         if (stored && stored->has(f)) {
             const std::filesystem::path file = ctx.startTimeDir / (f + "Mean");
             if (!std::filesystem::exists(file))
                 throw IOError(fmt::format("{} records a mean of {} but {} is missing", state.string(), f,
                                           file.string()));
-            CellAndBoundaryValues v = readCellFieldWithBoundary(file, f + "Mean", mesh_, nc, dimensions_.back());
+            CellAndBoundaryValues v = readCellFieldWithBoundary(file, f + "Mean", mesh_, nc, m.dimensions);
             m.cells = std::move(v.cells);
             m.boundary = std::move(v.boundary);
             m.totalTime = stored->getInRange(f, 0.0, std::numeric_limits<double>::max());
@@ -86,17 +86,25 @@ void FieldAverage::write(const std::filesystem::path& timeDir, const std::string
     std::string state = fmt::format("# fieldAverage {}: the time each mean of this folder averages over\ntotalTime:\n",
                                     name());
     bool any = false;
-    for (std::size_t k = 0; k < means_.size(); ++k) {
-        const Mean& m = means_[k];
+    for (const Mean& m : means_) {
         if (m.totalTime == 0.0) // nothing averaged yet (before timeStart): a restart starts afresh
             continue;
-        writeCellField(mesh_, m.field + "Mean", m.cells, dimensions_[k], timeDir / (m.field + "Mean"), timeName,
+        writeCellField(mesh_, m.field + "Mean", m.cells, m.dimensions, timeDir / (m.field + "Mean"), timeName,
                        &m.boundary);
         state += fmt::format("  {}: {}\n", m.field, m.totalTime); // shortest exact form: restarts continue bit for bit
         any = true;
     }
     if (any)
         writeFileAtomically(timeDir / stateFile(), state);
+}
+
+void FieldAverage::removeFrom(const std::filesystem::path& timeDir) {
+    namespace fs = std::filesystem;
+    fs::remove_all(timeDir / "uniform" / "functionObjects");
+    if (fs::is_directory(timeDir / "uniform") && fs::is_empty(timeDir / "uniform"))
+        fs::remove(timeDir / "uniform");
+    for (const std::string& f : averagedFields)
+        fs::remove(timeDir / (f + "Mean"));
 }
 
 } // namespace dfdrl

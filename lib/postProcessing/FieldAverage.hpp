@@ -28,11 +28,15 @@ public:
     FieldAverage(const std::string& name, const Dictionary& d, const FunctionObjectContext& ctx);
     void execute(const FlowView& flow) override;
     void write(const std::filesystem::path& timeDir, const std::string& timeName) const override;
+    /// Removes from timeDir what any fieldAverage wrote there (<field>Mean and the state), so that a
+    /// run started from a copy of it averages afresh (dfEval's controlled run).
+    static void removeFrom(const std::filesystem::path& timeDir);
 
     struct Mean {
         std::string field;                // U or p
         Eigen::MatrixXd cells, boundary;  // as VolField's cells() and boundary()
         double totalTime = 0.0;           // the time averaged over so far
+        foam::Dimensions dimensions;
     };
     const std::vector<Mean>& means() const { return means_; }
 
@@ -42,7 +46,6 @@ private:
 
     const PolyMesh& mesh_;
     std::vector<Mean> means_;
-    std::vector<foam::Dimensions> dimensions_;
     std::vector<std::pair<Label, Label>> averagedRows_; // (first row, rows) of each non-empty patch
     double timeStart_;
     double lastTime_; // the end of the last step seen: the next step's length is its time minus this
