@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# Shared first half of the reference cases' Allrun: makes CASE/run/ from the tutorial
-# tutorials/cylinder2D/Re100 with CASE/overrides/ on top, meshes it and runs the uncontrolled
-# flow to t = 10, the developed state that training episodes start from. Finished steps are skipped.
+# Shared first half of the reference cases' Allrun: makes CASE/run/ from a tutorial
+# (tutorials/cylinder2D/Re100 unless named) with CASE/overrides/ on top, meshes it and runs the
+# uncontrolled flow to t = 10, the developed state that training episodes start from. Finished
+# steps are skipped.
 #
-#   cases/prepareRun.sh CASE      # binaries from $DFDRL_BIN (default: build/bin)
+#   cases/prepareRun.sh CASE [TUTORIAL]   # e.g. Re500; binaries from $DFDRL_BIN (default: build/bin)
 set -euo pipefail
 caseDir=$(cd "$1" && pwd)
+tutorial=${2:-Re100}
 root=$(cd "$(dirname "$0")/.." && pwd)
 export DFDRL_BIN=${DFDRL_BIN:-$root/build/bin}
 . "$DFDRL_BIN/RunFunctions"
 cd "$caseDir"
 if [[ ! -d run ]]; then
-  cp -r "$root/tutorials/cylinder2D/Re100" run
+  cp -r "$root/tutorials/cylinder2D/$tutorial" run
   run/Allclean > /dev/null
   [[ -d overrides ]] && cp -r overrides/. run/
   sed -i 's/^endTime: .*/endTime: 10          # the stored developed state episodes start from/' run/system/controlDict
