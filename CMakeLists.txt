@@ -10,6 +10,7 @@ endif()
 
 option(DFDRL_NATIVE "Compile for the host's vector extensions (-march=native)" ON)
 option(DFDRL_BUILD_TESTS "Build the test suite" ON)
+option(DFDRL_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
 if(DFDRL_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -27,6 +28,9 @@ include(Dependencies)
 # library so that target_link_libraries between them enforces the dependency direction.
 add_subdirectory(lib)
 add_subdirectory(applications)
+if(DFDRL_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DFDRL_BUILD_TESTS)
   enable_testing()
@@ -37,6 +41,7 @@ add_subdirectory(bench)
 configure_file(etc/RunFunctions ${CMAKE_BINARY_DIR}/bin/RunFunctions COPYONLY)
 
 # cmake --install build --prefix P: P/bin (applications, RunFunctions, dfPlot), P/lib (libdfdrl),
+# P/python/dfdrl (the Python module),
 # P/share/dfdrl/etc/bashrc and P/share/dfdrl/tutorials, all that running a tutorial needs.
 install(FILES etc/RunFunctions DESTINATION bin)
 install(FILES etc/bashrc DESTINATION share/dfdrl/etc)
@@ -45,7 +50,8 @@ install(DIRECTORY tutorials/ DESTINATION share/dfdrl/tutorials USE_SOURCE_PERMIS
 # A tutorial run in place leaves its outputs in the source tree: its own Allclean removes them
 # from the installed copy.
 install(CODE [[
-  file(GLOB cleaners "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/share/dfdrl/tutorials/*/*/Allclean")
+  file(GLOB cleaners "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/share/dfdrl/tutorials/*/*/Allclean"
+                     "$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/share/dfdrl/tutorials/*/Allclean")
   foreach(cleaner ${cleaners})
     execute_process(COMMAND ${cleaner} OUTPUT_QUIET COMMAND_ERROR_IS_FATAL ANY)
   endforeach()

@@ -4,12 +4,15 @@
 #   etc/install-dependencies.sh --openfoam also OpenFOAM 1912 (benchmark peer) and VTK's Python
 #                                          bindings (ParaView's OpenFOAM reader): the interoperability
 #                                          tests (checkMesh, foamDictionary, the reader) skip without them
-#   etc/install-dependencies.sh --torch    also PyTorch (the SAC benchmark's peer)
+#   etc/install-dependencies.sh --torch    also PyTorch (the SAC benchmark's peer, and the Python
+#                                          module's example tutorials/python: its test skips without)
 set -euo pipefail
 
 # python3-matplotlib (with python3-numpy) is for dfPlot, the figures; it runs with /usr/bin/python3.
+# pybind11-dev, python3-dev and python3-numpy build the Python module (docs/python.md).
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev
-          libyaml-cpp-dev libfmt-dev libgtest-dev googletest python3-matplotlib)
+          libyaml-cpp-dev libfmt-dev libgtest-dev googletest python3-matplotlib
+          pybind11-dev python3-dev python3-numpy)
 for arg in "$@"; do
   case "$arg" in
     --openfoam) packages+=(openfoam python3-vtk9) ;;

@@ -31,23 +31,47 @@ foreach(d ${test_dirs})
     DISCOVERY_TIMEOUT 60)
 endforeach()
 
-# dfPlot (tests/plots/dfPlotTest.py, Python): one ctest per test method, found in the file so that the
-# list cannot drift. They run with Debian's /usr/bin/python3, as dfPlot does, and exit 77 (skipped)
-# when it has no matplotlib.
-set(plot_test_file ${CMAKE_CURRENT_SOURCE_DIR}/plots/dfPlotTest.py)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${plot_test_file})
-file(STRINGS ${plot_test_file} plot_methods REGEX "^    def test_[A-Za-z0-9_]+\\(")
-foreach(line ${plot_methods})
-  string(REGEX REPLACE "^    def (test_[A-Za-z0-9_]+)\\(.*" "\\1" method "${line}")
-  string(REGEX REPLACE "^test_" "" name "${method}")
-  if(EXISTS /usr/bin/python3)
-    add_test(NAME DfPlot.${name} COMMAND /usr/bin/python3 ${plot_test_file} DfPlotTest.${method})
-  else()
-    add_test(NAME DfPlot.${name} COMMAND sh -c "echo 'no /usr/bin/python3: dfPlot cannot run'; exit 77")
-  endif()
-  set_tests_properties(DfPlot.${name} PROPERTIES LABELS fast SKIP_RETURN_CODE 77
-                       ENVIRONMENT DFPLOT=${CMAKE_BINARY_DIR}/bin/dfPlot)
-endforeach()
+# Python tests: one ctest per test method of a unittest file, found in the file so that the list
+# cannot drift.  They run with Debian's /usr/bin/python3 (as dfPlot does) and exit 77 (skipped) when
+# it lacks what they need.  add_python_tests(PREFIX FILE CLASS [FIXTURE name] [ENVIRONMENT VAR=value ...])
+function(add_python_tests prefix file class)
+  cmake_parse_arguments(ARG "" "FIXTURE" "ENVIRONMENT" ${ARGN})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} methods REGEX "^    def test_[A-Za-z0-9_]+\\(")
+  foreach(line ${methods})
+    string(REGEX REPLACE "^    def (test_[A-Za-z0-9_]+)\\(.*" "\\1" method "${line}")
+    string(REGEX REPLACE "^test_" "" name "${method}")
+    if(EXISTS /usr/bin/python3)
+      add_test(NAME ${prefix}.${name} COMMAND /usr/bin/python3 ${file} ${class}.${method})
+    else()
+      add_test(NAME ${prefix}.${name} COMMAND sh -c "echo 'no /usr/bin/python3'; exit 77")
+    endif()
+    set_tests_properties(${prefix}.${name} PROPERTIES LABELS fast SKIP_RETURN_CODE 77
+                         ENVIRONMENT "${ARG_ENVIRONMENT}")
+    if(ARG_FIXTURE)
+      set_tests_properties(${prefix}.${name} PROPERTIES FIXTURES_REQUIRED ${ARG_FIXTURE})
+    endif()
+  endforeach()
+endfunction()
+
+# dfPlot (tests/plots/dfPlotTest.py).
+add_python_tests(DfPlot ${CMAKE_CURRENT_SOURCE_DIR}/plots/dfPlotTest.py DfPlotTest
+                 ENVIRONMENT DFPLOT=${CMAKE_BINARY_DIR}/bin/dfPlot)
+
+# The Python module (tests/python/moduleTest.py), on one prepared copy of the quick tutorial, and
+# the C++ reference its episodes are compared with.
+if(DFDRL_PYTHON)
+  add_executable(pythonEnvironmentReference python/reference/EnvironmentReference.cpp)
+  target_link_libraries(pythonEnvironmentReference PRIVATE dfdrl)
+  set(module_test ${CMAKE_CURRENT_SOURCE_DIR}/python/moduleTest.py)
+  set(module_case ${CMAKE_CURRENT_BINARY_DIR}/python-module-case)
+  set(module_env DFDRL_BIN=${CMAKE_BINARY_DIR}/bin DFDRL_CASE=${module_case}
+      DFDRL_REFERENCE=$<TARGET_FILE:pythonEnvironmentReference> PYTHONPATH=${CMAKE_BINARY_DIR}/python)
+  add_test(NAME PythonModule.prepareCase COMMAND /usr/bin/python3 ${module_test} prepare ${module_case})
+  set_tests_properties(PythonModule.prepareCase PROPERTIES LABELS fast FIXTURES_SETUP pythonModuleCase
+                       ENVIRONMENT "${module_env}")
+  add_python_tests(PythonModule ${module_test} ModuleTest FIXTURE pythonModuleCase ENVIRONMENT ${module_env})
+endif()
 
 # Layering: no module includes a module it does not declare as a dependency in lib/CMakeLists.txt.
 add_test(NAME layering.moduleDependencies

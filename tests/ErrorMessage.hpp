@@ -4,6 +4,8 @@
 #include <functional>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "core/Error.hpp"
 
 namespace dfdrl::test {
@@ -16,6 +18,13 @@ std::string errorOf(const std::function<void()>& f) {
         return e.what();
     }
     return "(nothing thrown of the expected type)";
+}
+
+/// Whether `message` contains `part`, saying both when not.
+inline ::testing::AssertionResult contains(const std::string& message, const std::string& part) {
+    if (message.find(part) != std::string::npos)
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "'" << message << "' does not contain '" << part << "'";
 }
 
 } // namespace dfdrl::test

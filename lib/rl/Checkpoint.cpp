@@ -1,5 +1,7 @@
 #include "rl/Checkpoint.hpp"
 
+#include "rl/PolicyExport.hpp"
+
 #include <fmt/ranges.h>
 
 namespace dfdrl::rl {
@@ -62,6 +64,8 @@ void writePolicy(const std::filesystem::path& file, const GaussianActor<Real>& a
 }
 
 Policy readPolicy(const std::filesystem::path& file) {
+    if (isExportedPolicy(file))
+        return importPolicy(file);
     BinaryReader in(file, FileKind::policy);
     in.enterSection("policySizes");
     const auto count = in.read<std::int32_t>();

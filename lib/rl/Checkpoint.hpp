@@ -32,7 +32,8 @@ struct Policy {
 
 void writePolicy(const std::filesystem::path& file, const GaussianActor<Real>& actor,
                  const StateLifter& lifter);
-/// Reads a policy file; IOError naming the file if it is unreadable, truncated or corrupted.
+/// Reads a policy file, or an exported policy (NAME.json, rl/PolicyExport.hpp); IOError naming the file if it
+/// is unreadable, truncated or corrupted.
 Policy readPolicy(const std::filesystem::path& file);
 /// Reads a policy and checks it fits an environment with these sizes; InputError stating both otherwise.
 Policy readPolicy(const std::filesystem::path& file, int observationSize, int actionSize);

@@ -123,6 +123,18 @@ Eigen::VectorXd StateLifter::standardDeviation() const {
     return (m2_ / double(count_ - 1)).cwiseSqrt();
 }
 
+StateLifter StateLifter::withStatistics(int nSensors, int nActions, const StateLifterSettings& settings, long count,
+                                        const Eigen::VectorXd& mean, const Eigen::VectorXd& m2) {
+    if (mean.size() != nSensors || m2.size() != nSensors || count < 0)
+        throw InputError(fmt::format("state lifter statistics for {} sensors: {} means, {} sums of squares, "
+                                     "count {}", nSensors, mean.size(), m2.size(), count));
+    StateLifter lifter(nSensors, nActions, settings);
+    lifter.count_ = count;
+    lifter.mean_ = mean;
+    lifter.m2_ = m2;
+    return lifter;
+}
+
 Eigen::VectorXd StateLifter::inverseStandardDeviation() const {
     const Eigen::VectorXd sd = standardDeviation();
     Eigen::VectorXd inv(nSensors());

@@ -85,6 +85,12 @@ public:
     const Eigen::VectorXd& mean() const { return mean_; }
     /// Sample standard deviation per sensor (1 while fewer than two readings).
     Eigen::VectorXd standardDeviation() const;
+    /// Welford's sums of squared deviations from the mean: standardDeviation() = sqrt(m2 / (count − 1)).
+    const Eigen::VectorXd& sumOfSquaredDeviations() const { return m2_; }
+    /// A lifter with these statistics (nReadings(), mean(), sumOfSquaredDeviations() of another), e.g. one
+    /// read back from an exported policy (rl/PolicyExport.hpp); InputError for sizes that do not fit.
+    static StateLifter withStatistics(int nSensors, int nActions, const StateLifterSettings& settings, long count,
+                                      const Eigen::VectorXd& mean, const Eigen::VectorXd& m2);
 
     /// Settings, sizes and statistics; the history belongs to an episode and starts again at reset().
     void write(BinaryWriter& out) const;

@@ -112,6 +112,18 @@ void expectInstalledTutorialRuns(const std::string& name, const std::string& end
 
 } // namespace
 
+TEST(Install, ThePythonModuleImportsWithTheInstallsBashrc) {
+    if (!fs::exists(fs::path(DFDRL_BINARY_DIR) / "python/dfdrl"))
+        GTEST_SKIP() << "built without the Python module (DFDRL_PYTHON=OFF)";
+    const fs::path prefix = installedPrefix();
+    const RunResult r = run("cd / && env -u DFDRL_BIN -u PYTHONPATH PATH=/usr/bin:/bin bash -c '. " +
+                            (prefix / "share/dfdrl/etc/bashrc").string() +
+                            " && /usr/bin/python3 -c \"import dfdrl; print(dfdrl.__file__, dfdrl.__version__)\"'");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output.rfind((prefix / "python/dfdrl/__init__.py").string() + " 0.1.0", 0), 0u) << r.output;
+    fs::remove_all(prefix);
+}
+
 TEST(Re100Tutorial, AllrunFromAnInstallRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
     expectInstalledTutorialRuns("Re100", "endTime: 8 ", "episodes: 200 ");
 }
