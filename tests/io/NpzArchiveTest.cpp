@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../ErrorMessage.hpp"
+#include "../Scratch.hpp"
 #include "core/Error.hpp"
 
 namespace dfdrl {
@@ -12,11 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(DFDRL_BINARY_DIR) / "tests" / "io" / "npz";
-    fs::create_directories(dir);
-    return dir / name;
-}
+fs::path scratch(const std::string& name) { return test::scratchFile("io/npz", name); }
 
 TEST(NpzArchive, WritesAndReadsBackFloatArraysOfAnyShapeExactly) {
     const std::map<std::string, NpyArray> arrays = {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../ErrorMessage.hpp"
+#include "../Scratch.hpp"
 #include "io/NpzArchive.hpp"
 
 namespace dfdrl::rl {
@@ -12,11 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(DFDRL_BINARY_DIR) / "tests" / "rl" / "policyExport";
-    fs::create_directories(dir);
-    return dir / name;
-}
+fs::path scratch(const std::string& name) { return test::scratchFile("rl/policyExport", name); }
 
 /// A policy for 3 sensors and 2 actions whose lifter has seen some readings.
 Policy somePolicy(Standardisation standardisation) {
