@@ -34,7 +34,8 @@ test::VelocityField taylorGreen() {
 // The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), the settings' defaults otherwise.
 std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n, int refine,
                                                     int nNonOrthogonalCorrectors = 0,
-                                                    const std::string& convection = "linear") {
+                                                    const std::string& convection = "linear",
+                                                    double rhieChowScale = 1.0) {
     const test::VelocityField exact = taylorGreen();
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
@@ -49,6 +50,7 @@ std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n,
     settings.deltaT = 0.2 / (n * refine); // Courant number ≈ 0.2 / refine
     settings.nNonOrthogonalCorrectors = nNonOrthogonalCorrectors;
     settings.convection = ConvectionScheme::parse(convection);
+    settings.rhieChowScale = rhieChowScale;
     auto flow = std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
     flow->initialiseFluxes();
     const int steps = static_cast<int>(std::lround(0.5 / settings.deltaT));
@@ -97,7 +99,50 @@ void expectSecondOrder(bool triangles, double distortion) {
                             "at t = 0.5, 16 x 16 -> 32 x 32");
 }
 
+/// Mean |u − u_exact| at t = 0.5 over the cells within 2h of a wall and over the others.
+std::pair<double, double> wallAndInteriorErrors(int n, bool triangles, double rhieChowScale) {
+    const PolyMesh mesh = box(n, triangles, 0.0);
+    const auto flow = taylorGreenFlow(mesh, n, 1, 0, "linear", rhieChowScale);
+    const test::VelocityField exact = taylorGreen();
+    double wall = 0.0, interior = 0.0;
+    long nWall = 0, nInterior = 0;
+    for (Label c = 0; c < mesh.nCells(); ++c) {
+        const Vector& x = mesh.cellCentres()[c];
+        const double e = (Vector(flow->U().cells().row(c).transpose()) - exact(x, flow->time())).norm();
+        if (0.5 - std::max(std::abs(x.x()), std::abs(x.y())) < 2.0 / n) {
+            wall += e;
+            ++nWall;
+        } else {
+            interior += e;
+            ++nInterior;
+        }
+    }
+    return {wall / nWall, interior / nInterior};
+}
+
 } // namespace
+
+// What is still wrong on triangular prisms (docs/validation.md, "Still open on prisms"), measured so that a
+// change shows: the cells along the walls converge, the interior's error does not fall with h and is
+// inversely proportional to the pressure smoothing (rhieChowScale s), the signature of a decoupled
+// pressure mode that the smoothing holds down rather than of a truncation error.
+TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmoothingNotTheMesh) {
+    std::vector<std::pair<double, double>> byMesh;
+    for (int n : {16, 32, 64}) {
+        byMesh.push_back(wallAndInteriorErrors(n, true, 1.0));
+        std::printf("prisms %d x %d, s = 1: mean error within 2h of a wall %.3e, inside %.3e\n", n, n,
+                    byMesh.back().first, byMesh.back().second);
+    }
+    std::vector<double> interiorByScale;
+    for (double scale : {0.25, 1.0, 2.0}) {
+        interiorByScale.push_back(wallAndInteriorErrors(32, true, scale).second);
+        std::printf("prisms 32 x 32, s = %.2f: mean error inside %.3e\n", scale, interiorByScale.back());
+    }
+    EXPECT_GT(std::log2(byMesh[1].first / byMesh[2].first), 0.9);    // the wall band: about first order
+    EXPECT_LT(std::log2(byMesh[1].second / byMesh[2].second), 0.5);  // the interior: stalled
+    EXPECT_GT(interiorByScale[0] / interiorByScale[1], 3.0);         // ≈ 1/s
+    EXPECT_GT(interiorByScale[1] / interiorByScale[2], 1.6);
+}
 
 TEST(TaylorGreen, SecondOrderOnUniformHexes) { expectSecondOrder(false, 0.0); }
 TEST(TaylorGreen, SecondOrderOnDistortedHexes) { expectSecondOrder(false, 0.04); }
