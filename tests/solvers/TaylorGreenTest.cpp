@@ -120,6 +120,26 @@ std::pair<double, double> wallAndInteriorErrors(int n, bool triangles, double rh
     return {wall / nWall, interior / nInterior};
 }
 
+/// max over cells of |Σ_f u(x_f)·S_f| / V for the exact vortex, its values taken at the face centres: how far
+/// the midpoint rule's fluxes of the exact field are from divergence-free.
+double midpointDivergence(int n, bool triangles, double distortion) {
+    const PolyMesh mesh = box(n, triangles, distortion);
+    const FvGeometry geo(mesh);
+    const test::VelocityField exact = taylorGreen();
+    std::vector<double> div(mesh.nCells(), 0.0);
+    for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
+        const double flux = exact(mesh.faceCentres()[f], 0.0).dot(mesh.faceAreas()[f]);
+        div[mesh.owner()[f]] += flux;
+        div[mesh.neighbour()[f]] -= flux;
+    }
+    for (const auto& b : geo.activeBoundaryFaces())
+        div[mesh.owner()[b.face]] += exact(mesh.faceCentres()[b.face], 0.0).dot(mesh.faceAreas()[b.face]);
+    double worst = 0.0;
+    for (Label c = 0; c < mesh.nCells(); ++c)
+        worst = std::max(worst, std::abs(div[c]) / mesh.cellVolumes()[c]);
+    return worst;
+}
+
 } // namespace
 
 // What is still wrong on triangular prisms (docs/validation.md, "Still open on prisms"), measured so that a
@@ -142,6 +162,16 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
     EXPECT_LT(std::log2(byMesh[1].second / byMesh[2].second), 0.5);  // the interior: stalled
     EXPECT_GT(interiorByScale[0] / interiorByScale[1], 3.0);         // ≈ 1/s
     EXPECT_GT(interiorByScale[1] / interiorByScale[2], 1.6);
+    // Our reading of it (docs/validation.md): the midpoint rule's face fluxes of the exact, divergence-free
+    // field leave a divergence of O(h) per triangle (a cell has no opposite face to cancel its error, as a
+    // hexahedron has: O(h²) there), which only the pressure smoothing can carry, through a pressure
+    // error ∝ 1/smoothing.
+    const double t32 = midpointDivergence(32, true, 0.0), t64 = midpointDivergence(64, true, 0.0);
+    const double d32 = midpointDivergence(32, false, 0.04), d64 = midpointDivergence(64, false, 0.04);
+    std::printf("max |div| of the exact field's midpoint fluxes, 32² -> 64²: prisms %.3e -> %.3e, distorted "
+                "hexahedra %.3e -> %.3e\n", t32, t64, d32, d64);
+    EXPECT_LT(std::log2(t32 / t64), 1.2);
+    EXPECT_GT(std::log2(d32 / d64), 1.7);
 }
 
 TEST(TaylorGreen, SecondOrderOnUniformHexes) { expectSecondOrder(false, 0.0); }
