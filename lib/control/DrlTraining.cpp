@@ -27,11 +27,11 @@ const std::string evaluationHeader = std::string(
     oneBasedMark + "\n" +
     "# episodes\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
 
-std::string diagnosticsHeader() {
-    return fmt::format("# DF-DRL training (dfTrain): SAC diagnostics, one row per episode that updated the agent:\n"
-                       "# means over its steps' updates (the last of each step); rl/SacAgent.hpp UpdateStats\n"
+std::string diagnosticsHeader(const rl::Agent& agent) {
+    return fmt::format("# DF-DRL training (dfTrain): {} diagnostics, one row per episode that updated the agent:\n"
+                       "# means over its steps' updates; docs/rl.md says what they are\n"
                        "{}\n# episode\tenvironment\tenvSteps\tupdates\t{}\n",
-                       oneBasedMark, fmt::join(rl::UpdateStats::names(), "\t"));
+                       agent.algorithm(), oneBasedMark, fmt::join(agent.diagnosticNames(), "\t"));
 }
 
 /// The mean C_D, C_L, std C_L, mean |C_L| and the drag reduction of an episode's info means.
@@ -96,13 +96,12 @@ DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
     const FlowControlEnvironment& env = *environments_.front();
     lifter_ = std::make_unique<rl::StateLifter>(env.observationSize(), env.actionSize(), properties_.lifter);
     try {
-        agent_ = std::make_unique<rl::SacAgent>(lifter_->stateSize(), env.actionSize(), properties_.sac,
-                                                properties_.training.seed);
+        agent_ = rl::makeAgent(properties_, lifter_->stateSize(), env.actionSize());
     } catch (const std::bad_alloc&) {
-        throw InputError(fmt::format("{}: out of memory creating the agent: a replay buffer of sac.bufferSize {} "
-                                     "transitions of {} state values each does not fit",
-                                     CaseDirectory(case_).constant("agentProperties").string(), properties_.sac.bufferSize,
-                                     lifter_->stateSize()));
+        throw InputError(fmt::format("{}: out of memory creating the {} agent for states of {} values (for SAC: "
+                                     "sac.bufferSize {} transitions of them)",
+                                     CaseDirectory(case_).constant("agentProperties").string(), properties_.algorithm,
+                                     lifter_->stateSize(), properties_.sac.bufferSize));
     }
     std::filesystem::create_directories(output_);
     if (resume) {
@@ -117,7 +116,8 @@ DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
     // Rows after the checkpoint are run again: keep the others (episodes count from 1, and an evaluation
     // after n episodes has n in its first column).
     wallOffset_ = startTable(curve_, "learningCurve.dat", curveHeader, done + 1, 10).value_or(0.0);
-    startTable(diagnostics_, "diagnostics.dat", diagnosticsHeader(), done + 1, 4 + rl::UpdateStats::names().size());
+    startTable(diagnostics_, "diagnostics.dat", diagnosticsHeader(*agent_), done + 1,
+               4 + agent_->diagnosticNames().size());
     startTable(evaluation_, "evaluation.dat", evaluationHeader, done + 1, 9);
 }
 
@@ -141,13 +141,8 @@ std::optional<double> DrlTraining::startTable(std::ofstream& out, const std::str
 
 std::vector<std::string> DrlTraining::describe() const {
     std::vector<std::string> lines = environments_.front()->describe();
-    const rl::SacSettings& s = properties_.sac;
-    lines.push_back(fmt::format("agent       : {} on the {} state ({}), actor {} critic {}, lr {:g}/{:g}, gamma {:g}, "
-                                "alpha {}{:g}, batch {}, buffer {}, warm-up {} steps",
-                                properties_.algorithm, properties_.stateType, lifter_->describe(),
-                                fmt::join(s.actorHidden, "x"), fmt::join(s.criticHidden, "x"), s.actorLearningRate,
-                                s.criticLearningRate, s.gamma, s.autoAlpha ? "auto from " : "", s.alpha, s.batchSize,
-                                s.bufferSize, s.warmupSteps));
+    lines.push_back(fmt::format("agent       : {} on the {} state ({}), {}", properties_.algorithm,
+                                properties_.stateType, lifter_->describe(), agent_->describe()));
     const rl::TrainingPlan& t = properties_.training;
     lines.push_back(fmt::format("training    : {} episodes{} ({} done), {} environments side by side, seed {}, "
                                 "checkpoint every {}, {}",
@@ -256,7 +251,7 @@ void DrlTraining::evaluate() {
                                   {&mean.absCl, f.absCl}, {&mean.dragReduction, f.dragReduction}})
             *sum += value / double(episodes.size());
     }
-    const rl::SacAgent::Counters& c = agent_->counters();
+    const rl::Agent::Counters& c = agent_->counters();
     evaluation_ << fmt::format("{}\t{}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.6g}\t{:.1f}\n", c.episodes,
                                c.envSteps, ret, mean.cd, mean.cl, mean.stdCl, mean.absCl, mean.dragReduction,
                                wallOffset_ + wallTime() - wallStart_);
@@ -273,7 +268,7 @@ long DrlTraining::run() {
     firstEpisode_ = agent_->counters().episodes;
     const long target = properties_.training.episodes;
     const long first = agent_->counters().episodes;
-    const rl::SacAgent::Counters before = agent_->counters();
+    const rl::Agent::Counters before = agent_->counters();
     std::vector<rl::Environment*> envs;
     for (auto& e : environments_)
         envs.push_back(e.get());

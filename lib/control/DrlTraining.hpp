@@ -1,6 +1,6 @@
 #pragma once
 // What dfTrain does (paper Algorithm 1 on the cylinder): N FlowControlEnvironments of one case
-// side by side, a SAC agent and its state lifter from constant/agentProperties
+// side by side, an agent (SAC or PPO, by `algorithm:`) and its state lifter from constant/agentProperties
 // (rl/AgentProperties.hpp), trained for the planned number of episodes, with its outputs in
 // <case>/training/:
 //
@@ -12,8 +12,8 @@
 //                       lifter statistics, written atomically every checkpointInterval episodes
 //                       and at the end (rl/Checkpoint.hpp)
 //   policy              the actor and the lifter: what dfEval and cylinderFoamDRL run
-//   diagnostics.dat     per episode that updated the agent: the means of its SAC diagnostics
-//                       (critic and actor losses, mean Q, alpha, entropy, gradient norms)
+//   diagnostics.dat     per episode that updated the agent: the means of the agent's diagnostics (for SAC
+//                       critic and actor losses, mean Q, alpha, entropy, gradient norms; docs/rl.md)
 //   evaluation.dat      every evaluationInterval episodes, evaluationEpisodes deterministic episodes
 //                       on environment 0: episodes, envSteps, return, Cd, Cl, stdCl, meanAbsCl,
 //                       dragReduction, wallTime
@@ -21,7 +21,7 @@
 // Without resume, a training folder that holds a checkpoint is an error (it is never replaced);
 // resume = true goes on from the checkpoint: the learning curve keeps its rows up to the
 // checkpoint's episode count and the run continues exactly as if it had not stopped (with the
-// same number of environments).
+// same number of environments and the same algorithm).
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -30,7 +30,6 @@
 
 #include "control/FlowControlEnvironment.hpp"
 #include "rl/AgentProperties.hpp"
-#include "rl/SacAgent.hpp"
 #include "rl/StateLifter.hpp"
 #include "rl/Training.hpp"
 
@@ -49,7 +48,7 @@ LearningCurve readLearningCurve(const std::filesystem::path& file, std::size_t c
 /// Where a training's wall time went (this run, not before a resume).
 struct TrainingThroughput {
     long envSteps = 0;            // actions, over all environments
-    long updates = 0;             // SAC gradient steps
+    long updates = 0;             // the agent's gradient steps
     double environmentSeconds = 0.0; // stepping the flows (side by side)
     double agentSeconds = 0.0;    // acting, lifting, remembering, learning
 };
@@ -84,7 +83,7 @@ private:
     std::filesystem::path case_, output_;
     rl::AgentProperties properties_;
     std::vector<std::unique_ptr<FlowControlEnvironment>> environments_;
-    std::unique_ptr<rl::SacAgent> agent_;
+    std::unique_ptr<rl::Agent> agent_;
     std::unique_ptr<rl::StateLifter> lifter_;
     std::ofstream curve_, diagnostics_, evaluation_;
     double wallOffset_ = 0.0; // wall time of the run before a resume

@@ -1,6 +1,7 @@
 #include "rl/AgentProperties.hpp"
 
 #include <cstdint>
+#include <cctype>
 #include <limits>
 
 #include <unistd.h>
@@ -20,6 +21,12 @@ long maxBufferSize() {
     if (pages <= 0 || pageSize <= 0)
         return std::numeric_limits<long>::max();
     return pages / bytesPerTransition * pageSize;
+}
+
+std::string lowerCase(std::string s) {
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 StateLifterSettings readLifter(const Dictionary& d, std::string& type) {
@@ -92,7 +99,15 @@ TrainingPlan readTraining(const Dictionary& d) {
 
 AgentProperties AgentProperties::read(const Dictionary& d) {
     AgentProperties p;
-    p.algorithm = d.getChoiceOr("algorithm", p.algorithm, {"SAC"});
+    p.algorithm = d.getChoiceOr("algorithm", p.algorithm, agents().names());
+    // Each algorithm's settings block has its name in lower case; another algorithm's block would be ignored.
+    for (const std::string& name : agents().names()) {
+        const std::string block = lowerCase(name);
+        if (name != p.algorithm && d.has(block))
+            throw d.error(block, fmt::format("settings of {}, but the algorithm is {}: remove them or set "
+                                             "'algorithm: {}'",
+                                             name, p.algorithm, name));
+    }
     if (const auto state = d.optionalSubDict("state"))
         p.lifter = readLifter(*state, p.stateType);
     if (const auto sac = d.optionalSubDict("sac"))
@@ -105,6 +120,21 @@ AgentProperties AgentProperties::read(const Dictionary& d) {
 
 AgentProperties AgentProperties::readFile(const std::filesystem::path& file) {
     return read(Dictionary::readFile(file));
+}
+
+const AgentRegistry& agents() {
+    static const AgentRegistry registry = [] {
+        AgentRegistry r("algorithm");
+        r.add("SAC", [](const AgentProperties& p, int stateSize, int actionSize) {
+            return std::make_unique<SacAgent>(stateSize, actionSize, p.sac, p.training.seed);
+        });
+        return r;
+    }();
+    return registry;
+}
+
+std::unique_ptr<Agent> makeAgent(const AgentProperties& p, int stateSize, int actionSize) {
+    return agents().create(p.algorithm, SourceLocation{.key = "algorithm"}, p, stateSize, actionSize);
 }
 
 } // namespace dfdrl::rl

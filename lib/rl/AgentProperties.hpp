@@ -3,7 +3,7 @@
 // settings, the state lifting, and how long and how wide to train.  Every key is optional; the
 // defaults are the paper's (Table A2; docs/rl.md says where each comes from).
 //
-//   algorithm: SAC
+//   algorithm: SAC             # agents() below; only that algorithm's settings block may be given
 //   state:
 //     type: dynamicFeature     # dynamicFeature (the paper's DF-SAC) | vanilla (current readings only)
 //     history: 30              # M rows (dynamicFeature only)
@@ -40,6 +40,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/Registry.hpp"
 #include "io/Dictionary.hpp"
 #include "rl/SacAgent.hpp"
 #include "rl/StateLifter.hpp"
@@ -66,5 +67,12 @@ struct AgentProperties {
     static AgentProperties read(const Dictionary& d);
     static AgentProperties readFile(const std::filesystem::path& file);
 };
+
+/// The agents by the name `algorithm:` gives, each built from its settings in AgentProperties, for states and
+/// actions of the given sizes, seeded with training.seed.
+using AgentRegistry = Registry<Agent, const AgentProperties&, int, int>;
+const AgentRegistry& agents();
+/// agents().create(p.algorithm, ...).
+std::unique_ptr<Agent> makeAgent(const AgentProperties& p, int stateSize, int actionSize);
 
 } // namespace dfdrl::rl

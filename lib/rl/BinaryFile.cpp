@@ -110,6 +110,15 @@ void BinaryReader::enterSection(std::string_view name) {
     end_ = position_ + size;
 }
 
+bool BinaryReader::nextSectionIs(std::string_view name) const {
+    std::uint32_t n = 0;
+    if (end_ - position_ < sizeof n)
+        return false;
+    std::memcpy(&n, bytes_.data() + position_, sizeof n);
+    return n == name.size() && end_ - position_ - sizeof n >= n &&
+           std::string_view(bytes_.data() + position_ + sizeof n, n) == name;
+}
+
 void BinaryReader::leaveSection() {
     if (position_ != end_)
         fail(fmt::format("{} unread bytes at the end of the section", end_ - position_));

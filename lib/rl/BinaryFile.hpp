@@ -71,6 +71,8 @@ public:
 
     /// Enters the next section, which must be called `name`.
     void enterSection(std::string_view name);
+    /// Whether the next section is called `name` (for sections that older files do not have).
+    bool nextSectionIs(std::string_view name) const;
     /// Leaves the current section, which must have been read to its end.
     void leaveSection();
 

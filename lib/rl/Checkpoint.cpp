@@ -19,15 +19,28 @@ StateLifter readLifter(BinaryReader& in) {
 }
 } // namespace
 
-void writeCheckpoint(const std::filesystem::path& file, const SacAgent& agent, const StateLifter& lifter) {
+void writeCheckpoint(const std::filesystem::path& file, const Agent& agent, const StateLifter& lifter) {
     BinaryWriter out(FileKind::checkpoint);
+    out.beginSection("algorithm");
+    out.writeString(agent.algorithm());
+    out.endSection();
     writeLifter(out, lifter);
     agent.write(out);
     out.commit(file);
 }
 
-void readCheckpoint(const std::filesystem::path& file, SacAgent& agent, StateLifter& lifter) {
+void readCheckpoint(const std::filesystem::path& file, Agent& agent, StateLifter& lifter) {
     BinaryReader in(file, FileKind::checkpoint);
+    std::string algorithm = "SAC"; // the only one before the record
+    if (in.nextSectionIs("algorithm")) {
+        in.enterSection("algorithm");
+        algorithm = in.readString();
+        in.leaveSection();
+    }
+    if (algorithm != agent.algorithm())
+        throw InputError(fmt::format("{}: the checkpoint was written by a {} agent, but this training's algorithm is "
+                                     "{}: resume with 'algorithm: {}', or start the {} training in another folder",
+                                     file.string(), algorithm, agent.algorithm(), algorithm, agent.algorithm()));
     StateLifter stored = readLifter(in);
     if (stored.legacyStandardised())
         throw IOError(fmt::format(
@@ -100,7 +113,7 @@ Policy readPolicy(const std::filesystem::path& file, int observationSize, int ac
     return policy;
 }
 
-void loadPolicy(const std::filesystem::path& file, SacAgent& agent, StateLifter& lifter) {
+void loadPolicy(const std::filesystem::path& file, Agent& agent, StateLifter& lifter) {
     Policy policy = readPolicy(file, lifter.nSensors(), agent.actionSize());
     if (!policy.lifter.sameLayout(lifter) || policy.actor.stateSize() != agent.stateSize())
         throw InputError(

@@ -45,7 +45,33 @@ SacAgent::SacAgent(int stateSize, int actionSize, const SacSettings& settings, s
       actorOptimiser_(networks_.actor().network().nParameters(), {settings.actorLearningRate}),
       alphaOptimiser_(1, {settings.alphaLearningRate}),
       logAlpha_(VectorX<Real>::Constant(1, static_cast<Real>(std::log(settings.alpha)))),
-      buffer_(stateSize, actionSize, settings.bufferSize) {}
+      buffer_(stateSize, actionSize, settings.bufferSize), collectors_(1, NStepCollector(settings.nStep, settings.gamma)) {}
+
+std::string SacAgent::describe() const {
+    const SacSettings& s = settings_;
+    return fmt::format("actor {} critic {}, lr {:g}/{:g}, gamma {:g}, alpha {}{:g}, batch {}, buffer {}, warm-up {} "
+                       "steps",
+                       fmt::join(s.actorHidden, "x"), fmt::join(s.criticHidden, "x"), s.actorLearningRate,
+                       s.criticLearningRate, s.gamma, s.autoAlpha ? "auto from " : "", s.alpha, s.batchSize,
+                       s.bufferSize, s.warmupSteps);
+}
+
+void SacAgent::setStreams(int n) {
+    collectors_.assign(static_cast<std::size_t>(n), NStepCollector(settings_.nStep, settings_.gamma));
+}
+
+void SacAgent::observe(const Experience& step, int stream) {
+    for (const Transition& t : collectors_.at(static_cast<std::size_t>(stream))
+                                   .push(step.state, step.action, step.reward, step.nextState, step.terminated,
+                                         step.truncated))
+        buffer_.add(t);
+}
+
+std::optional<std::vector<double>> SacAgent::learn() {
+    if (const std::optional<UpdateStats> stats = onEnvStep())
+        return stats->values();
+    return std::nullopt;
+}
 
 const std::vector<std::string>& UpdateStats::names() {
     static const std::vector<std::string> n{"criticLoss1", "criticLoss2",     "actorLoss",
@@ -71,7 +97,7 @@ double SacAgent::alpha() const {
     return std::exp(double(logAlpha_[0]));
 }
 
-Eigen::VectorXd SacAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state) {
+Eigen::VectorXd SacAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state, int /*stream*/) {
     if (counters_.envSteps < settings_.warmupSteps) {
         Eigen::VectorXd a(actionSize());
         for (int k = 0; k < actionSize(); ++k)
@@ -83,10 +109,6 @@ Eigen::VectorXd SacAgent::explore(const Eigen::Ref<const Eigen::VectorXd>& state
     GaussianActor<Real>::Workspace ws;
     networks_.actor().sample(state.cast<Real>(), noise, ws);
     return ws.action().col(0).cast<double>();
-}
-
-Eigen::VectorXd SacAgent::act(const Eigen::Ref<const Eigen::VectorXd>& state) const {
-    return networks_.actor().deterministic(state.cast<Real>()).col(0).cast<double>();
 }
 
 std::optional<UpdateStats> SacAgent::onEnvStep() {
@@ -154,11 +176,7 @@ UpdateStats SacAgent::update() {
 }
 
 void SacAgent::setActor(const GaussianActor<Real>& actor) {
-    if (actor.network().layerSizes() != networks_.actor().network().layerSizes())
-        throw InputError(fmt::format("actor of layer sizes {} does not fit this agent's ({})",
-                                     fmt::join(actor.network().layerSizes(), " x "),
-                                     fmt::join(networks_.actor().network().layerSizes(), " x ")));
-    networks_.actor() = actor;
+    replaceActor(networks_.actor(), actor);
 }
 
 void SacAgent::write(BinaryWriter& out) const {
@@ -184,14 +202,7 @@ void SacAgent::write(BinaryWriter& out) const {
     out.endSection();
 
     out.beginSection("sacCounters");
-    const Rng::State& r = rng_.state();
-    for (const std::uint64_t word : r.s)
-        out.write(word);
-    out.write<std::uint8_t>(r.hasSpareNormal ? 1 : 0);
-    out.write(r.spareNormal);
-    out.write<std::int64_t>(counters_.envSteps);
-    out.write<std::int64_t>(counters_.updates);
-    out.write<std::int64_t>(counters_.episodes);
+    writeRandomStateAndCounters(out, rng_);
     out.endSection();
 }
 
@@ -223,15 +234,7 @@ void SacAgent::read(BinaryReader& in) {
     in.leaveSection();
 
     in.enterSection("sacCounters");
-    Rng::State r;
-    for (std::uint64_t& word : r.s)
-        word = in.read<std::uint64_t>();
-    r.hasSpareNormal = in.read<std::uint8_t>() != 0;
-    r.spareNormal = in.read<double>();
-    rng_.setState(r);
-    counters_.envSteps = in.read<std::int64_t>();
-    counters_.updates = in.read<std::int64_t>();
-    counters_.episodes = in.read<std::int64_t>();
+    readRandomStateAndCounters(in, rng_);
     in.leaveSection();
 }
 

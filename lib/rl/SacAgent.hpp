@@ -15,9 +15,8 @@
 // Acting: uniform random actions in [-1, 1]^n during the first warmupSteps environment steps, then samples
 // of pi; act() gives the deterministic tanh(mu) for evaluation.  All random numbers come from the agent's own
 // generator, so a seed makes a run bit-reproducible; the environment's are its own.
-#include <optional>
-
 #include "rl/Adam.hpp"
+#include "rl/Agent.hpp"
 #include "rl/ReplayBuffer.hpp"
 #include "rl/SacNetworks.hpp"
 #include "rl/StateLifter.hpp"
@@ -63,26 +62,25 @@ struct UpdateStats {
     std::vector<double> values() const;
 };
 
-class SacAgent {
+class SacAgent final : public Agent {
 public:
-    struct Counters {
-        long envSteps = 0;
-        long updates = 0;
-        long episodes = 0;
-    };
-
     SacAgent(int stateSize, int actionSize, const SacSettings& settings, std::uint64_t seed);
 
-    int stateSize() const { return networks_.stateSize(); }
-    int actionSize() const { return networks_.actionSize(); }
+    std::string algorithm() const override { return "SAC"; }
+    std::string describe() const override;
     const SacSettings& settings() const { return settings_; }
 
-    /// The exploration action for `state`: uniform in [-1, 1]^n during warm-up, else a sample of pi.
-    Eigen::VectorXd explore(const Eigen::Ref<const Eigen::VectorXd>& state);
-    /// The deterministic action tanh(mu(state)).
-    Eigen::VectorXd act(const Eigen::Ref<const Eigen::VectorXd>& state) const;
-
+    /// One n-step collector per stream (rl/ReplayBuffer.hpp).
+    void setStreams(int n) override;
+    /// The exploration action for `state`: uniform in [-1, 1]^n during warm-up, else a sample of pi (the same
+    /// for every stream).
+    Eigen::VectorXd explore(const Eigen::Ref<const Eigen::VectorXd>& state, int stream = 0) override;
+    /// Passes the step through the stream's n-step collector into the replay buffer.
+    void observe(const Experience& step, int stream = 0) override;
     void remember(const Transition& t) { buffer_.add(t); }
+    /// onEnvStep(), its statistics as UpdateStats::values().
+    std::optional<std::vector<double>> learn() override;
+    const std::vector<std::string>& diagnosticNames() const override { return UpdateStats::names(); }
     /// Counts one environment step and, once warm-up is over and the buffer holds a batch, performs
     /// updatesPerStep gradient steps; returns the statistics of the last one (none if no update ran).
     std::optional<UpdateStats> onEnvStep();
@@ -91,21 +89,18 @@ public:
     UpdateStats update();
     /// How minibatches of stored states become the networks' inputs (StateLifter::transform(); the identity
     /// until set).  The training loop sets it from the lifter before each step's updates.
-    void setStateTransform(const StateTransform& t);
-    void countEpisode() { ++counters_.episodes; }
+    void setStateTransform(const StateTransform& t) override;
 
     double alpha() const;
-    const Counters& counters() const { return counters_; }
     const ReplayBuffer& buffer() const { return buffer_; }
     const SacNetworks<Real>& networks() const { return networks_; }
-    const GaussianActor<Real>& actor() const { return networks_.actor(); }
-    /// Replaces the actor (e.g. to continue from a policy file); the layer sizes must match.
-    void setActor(const GaussianActor<Real>& actor);
+    const GaussianActor<Real>& actor() const override { return networks_.actor(); }
+    void setActor(const GaussianActor<Real>& actor) override;
 
-    /// Everything a resumed training needs, except the settings (the reader's agent must have been built with
-    /// the same sizes; learning rates may differ).
-    void write(BinaryWriter& out) const;
-    void read(BinaryReader& in);
+    /// The networks, optimisers, replay buffer, random state and counters (learning rates may differ in the
+    /// reader's settings).  Pending n-step steps are not written: a checkpoint is taken between episodes.
+    void write(BinaryWriter& out) const override;
+    void read(BinaryReader& in) override;
 
 private:
     SacSettings settings_;
@@ -116,7 +111,7 @@ private:
     Adam<Real> alphaOptimiser_;
     VectorX<Real> logAlpha_; // one entry: Adam works on vectors
     ReplayBuffer buffer_;
-    Counters counters_;
+    std::vector<NStepCollector> collectors_; // one per stream
     VectorX<Real> stateShift_, stateScale_; // the state transform; empty = identity
     // Reused every update.
     SacBatch<Real> batch_;

@@ -54,8 +54,7 @@ void EpisodeSummary::finish() {
         value /= double(updates);
 }
 
-void EpisodeSummary::addUpdate(const UpdateStats& stats) {
-    const std::vector<double> values = stats.values();
+void EpisodeSummary::addUpdate(const std::vector<double>& values) {
     if (updateMeans.empty())
         updateMeans.assign(values.size(), 0.0);
     for (std::size_t k = 0; k < values.size(); ++k)
@@ -63,7 +62,7 @@ void EpisodeSummary::addUpdate(const UpdateStats& stats) {
     ++updates;
 }
 
-void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
+void train(Agent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
            const TrainSettings& settings, const EpisodeCallback& onEpisode) {
     if (envs.empty())
         throw InputError("training needs at least one environment");
@@ -71,12 +70,12 @@ void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& 
         checkSizes(*env, lifter, agent.stateSize(), agent.actionSize());
     const std::size_t n = envs.size();
     lifter.setStreams(static_cast<int>(n));
+    agent.setStreams(static_cast<int>(n));
     while (agent.counters().envSteps < settings.maxEnvSteps &&
            agent.counters().episodes < settings.maxEpisodes) {
         std::vector<EpisodeSummary> summaries(n);
-        std::vector<Eigen::VectorXd> stored(n), actions(n); // stored: what the replay buffer gets
+        std::vector<Eigen::VectorXd> stored(n), actions(n); // stored: what the agent gets
         std::vector<StepResult> steps(n);
-        std::vector<NStepCollector> collectors(n, NStepCollector(agent.settings().nStep, agent.settings().gamma));
         for (std::size_t i = 0; i < n; ++i) {
             summaries[i].episode = agent.counters().episodes + static_cast<long>(i);
             summaries[i].environment = static_cast<int>(i);
@@ -99,12 +98,11 @@ void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& 
                 const StepResult& step = steps[i];
                 lifter.push(step.observation, actions[i], static_cast<int>(i));
                 const Eigen::VectorXd next = lifter.storedState(static_cast<int>(i));
-                for (const Transition& t :
-                     collectors[i].push(stored[i], actions[i], step.reward, next, step.terminated, step.truncated))
-                    agent.remember(t);
+                agent.observe({stored[i], actions[i], step.reward, next, step.terminated, step.truncated},
+                              static_cast<int>(i));
                 agent.setStateTransform(lifter.transform());
-                if (const std::optional<UpdateStats> stats = agent.onEnvStep())
-                    summaries[i].addUpdate(*stats);
+                if (const std::optional<std::vector<double>> diagnostics = agent.learn())
+                    summaries[i].addUpdate(*diagnostics);
                 summaries[i].addStep(step);
                 stored[i] = next;
                 const bool ended = step.terminated || step.truncated;
@@ -126,7 +124,7 @@ void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& 
     }
 }
 
-void train(SacAgent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
+void train(Agent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
            const EpisodeCallback& onEpisode) {
     train(agent, std::vector<Environment*>{&env}, lifter, settings, onEpisode);
 }

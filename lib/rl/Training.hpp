@@ -1,12 +1,12 @@
 #pragma once
-// The generic training loop of Algorithm 1, and a deterministic evaluation.  Everything it changes is passed
-// in (agent, environments, lifter); it keeps no state of its own between calls:
+// The generic training loop of Algorithm 1, for any agent (rl/Agent.hpp), and a deterministic evaluation.
+// Everything it changes is passed in (agent, environments, lifter); it keeps no state of its own between calls:
 //   lifter.reset(env.reset(seed)); D = lifter.storedState()
 //   loop { a = agent.explore(lifter.state()); step = env.step(a); lifter.push(step.observation, a);
-//          D' = lifter.storedState(); for t in collector.push(D, a, r, D', ...): agent.remember(t);
-//          agent.setStateTransform(lifter.transform()); agent.onEnvStep(); D = D' }
-// The buffer holds stored states, mapped to the networks' inputs at sampling time with the statistics of
-// then (the identity unless the standardisation is running; rl/StateLifter.hpp).
+//          D' = lifter.storedState(); agent.observe({D, a, r, D', ...});
+//          agent.setStateTransform(lifter.transform()); agent.learn(); D = D' }
+// The agent gets stored states, to map to the networks' inputs with the statistics of when it learns (the
+// identity unless the standardisation is running; rl/StateLifter.hpp).
 // With N environments, N episodes run side by side: at every step the agent chooses the N actions, the N
 // environments step at once (one thread each: the expensive part, e.g. a CFD solve), and then the agent
 // lifts, remembers and learns from the N results one environment after the other.  All the agent's work stays
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "rl/Environment.hpp"
-#include "rl/SacAgent.hpp"
+#include "rl/Agent.hpp"
 #include "rl/StateLifter.hpp"
 
 namespace dfdrl::rl {
@@ -36,12 +36,12 @@ struct EpisodeSummary {
     long envSteps = 0; // agent's total after this episode
     int length = 0;
     double episodeReturn = 0.0;
-    // Means over the episode's steps that updated the agent (the last update of each step) of
-    // UpdateStats::values(), in the order of UpdateStats::names(); empty if none did.
+    // Means over the episode's steps that updated the agent of what Agent::learn() returned, in the order of
+    // Agent::diagnosticNames(); empty if none did.
     std::vector<double> updateMeans;
     long updates = 0; // steps of this episode that updated the agent
     void addStep(const StepResult& step); // return, length, info sums
-    void addUpdate(const UpdateStats& stats);
+    void addUpdate(const std::vector<double>& diagnostics);
     void finish(); // sums -> means
     std::map<std::string, double> infoMeans; // mean over the episode's steps of each StepResult::info entry
     // Wall time of the round this episode ran in: stepping the environments (side by side) and the
@@ -56,11 +56,11 @@ using EpisodeCallback = std::function<void(const EpisodeSummary&)>;
 /// (a round that starts below them runs to its end); episodes are never cut, so a checkpoint taken between two
 /// calls resumes exactly.  Episode e (in the agent's count) resets its environment with deriveSeed(seed, e).
 /// The environments must have episodes of equal length (they are stepped in lockstep).  Sets the lifter's
-/// streams to N.  `onEpisode` is called in episode order after each round.
-void train(SacAgent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
+/// and the agent's streams to N.  `onEpisode` is called in episode order after each round.
+void train(Agent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
            const TrainSettings& settings, const EpisodeCallback& onEpisode = {});
 /// The same with one environment.
-void train(SacAgent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
+void train(Agent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
            const EpisodeCallback& onEpisode = {});
 
 /// `nEpisodes` episodes with the deterministic action tanh(mu), the environment reset with deriveSeed(seed, k),

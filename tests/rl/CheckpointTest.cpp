@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "rl/Pendulum.hpp"
+#include "rl/SacAgent.hpp"
 #include "rl/Training.hpp"
 
 namespace dfdrl::rl {

@@ -7,6 +7,7 @@
 
 #include "rl/LinearQuadratic.hpp"
 #include "rl/Pendulum.hpp"
+#include "rl/SacAgent.hpp"
 #include "rl/Training.hpp"
 
 namespace dfdrl::rl {

@@ -10,6 +10,7 @@
 
 #include "rl/Checkpoint.hpp"
 #include "rl/Pendulum.hpp"
+#include "rl/SacAgent.hpp"
 #include "rl/Training.hpp"
 
 namespace dfdrl::rl {

@@ -8,6 +8,7 @@
 #include "rl/AgentProperties.hpp"
 #include "rl/Checkpoint.hpp"
 #include "rl/Pendulum.hpp"
+#include "rl/SacAgent.hpp"
 #include "rl/Training.hpp"
 
 namespace dfdrl::rl {
