@@ -84,6 +84,34 @@ SacSettings readSac(const Dictionary& d) {
     return s;
 }
 
+PpoSettings readPpo(const Dictionary& d) {
+    PpoSettings s = d.getChoiceOr("preset", "none", {"none", "rabault2019"}) == "rabault2019" ? PpoSettings::rabault2019()
+                                                                                             : PpoSettings{};
+    s.actorHidden = d.getOr<std::vector<int>>("actorHidden", s.actorHidden);
+    s.valueHidden = d.getOr<std::vector<int>>("valueHidden", s.valueHidden);
+    s.actorLearningRate = d.getInRangeOr("actorLearningRate", s.actorLearningRate, 1e-300, 1.0);
+    s.valueLearningRate = d.getInRangeOr("valueLearningRate", s.valueLearningRate, 1e-300, 1.0);
+    s.gamma = d.getInRangeOr("gamma", s.gamma, 0.0, 1.0);
+    s.lambda = d.getInRangeOr("lambda", s.lambda, 0.0, 1.0);
+    s.clipRatio = d.getInRangeOr("clipRatio", s.clipRatio, 1e-6, 0.999);
+    if (d.has("valueClip"))
+        s.valueClip = d.getInRange("valueClip", 1e-300, 1e300);
+    s.entropyCoefficient = d.getInRangeOr("entropyCoefficient", s.entropyCoefficient, 0.0, 1e300);
+    s.rolloutSteps = d.getAtLeastOr<int>("rolloutSteps", s.rolloutSteps, 1);
+    s.epochs = d.getAtLeastOr<int>("epochs", s.epochs, 1);
+    s.minibatches = d.getAtLeastOr<int>("minibatches", s.minibatches, 1);
+    if (s.minibatches > s.rolloutSteps)
+        throw d.error("minibatches", fmt::format("{} minibatches of a rollout of {} steps: some would be empty",
+                                                 s.minibatches, s.rolloutSteps));
+    s.maxGradNorm = d.getInRangeOr("maxGradNorm", s.maxGradNorm, 0.0, 1e300);
+    try {
+        s.validate();
+    } catch (const InputError& e) {
+        throw InputError(d.location(), e.what());
+    }
+    return s;
+}
+
 TrainingPlan readTraining(const Dictionary& d) {
     TrainingPlan t;
     t.episodes = d.getAtLeastOr<long>("episodes", t.episodes, 1);
@@ -112,6 +140,8 @@ AgentProperties AgentProperties::read(const Dictionary& d) {
         p.lifter = readLifter(*state, p.stateType);
     if (const auto sac = d.optionalSubDict("sac"))
         p.sac = readSac(*sac);
+    if (const auto ppo = d.optionalSubDict("ppo"))
+        p.ppo = readPpo(*ppo);
     if (const auto training = d.optionalSubDict("training"))
         p.training = readTraining(*training);
     d.checkAllRead();
@@ -127,6 +157,9 @@ const AgentRegistry& agents() {
         AgentRegistry r("algorithm");
         r.add("SAC", [](const AgentProperties& p, int stateSize, int actionSize) {
             return std::make_unique<SacAgent>(stateSize, actionSize, p.sac, p.training.seed);
+        });
+        r.add("PPO", [](const AgentProperties& p, int stateSize, int actionSize) {
+            return std::make_unique<PpoAgent>(stateSize, actionSize, p.ppo, p.training.seed);
         });
         return r;
     }();

@@ -3,7 +3,7 @@
 // settings, the state lifting, and how long and how wide to train.  Every key is optional; the
 // defaults are the paper's (Table A2; docs/rl.md says where each comes from).
 //
-//   algorithm: SAC             # agents() below; only that algorithm's settings block may be given
+//   algorithm: SAC             # SAC | PPO (agents() below); only that algorithm's block (sac: or ppo:) may be given
 //   state:
 //     type: dynamicFeature     # dynamicFeature (the paper's DF-SAC) | vanilla (current readings only)
 //     history: 30              # M rows (dynamicFeature only)
@@ -26,6 +26,21 @@
 //     warmupSteps: 1000        # environment steps of uniform random actions before learning
 //     updatesPerStep: 1
 //     nStep: 1
+//   ppo:                       # algorithm: PPO only (rl/PpoAgent.hpp; docs/rl.md gives every default's source)
+//     preset: rabault2019      # optional: start from the 2019 cylinder study's settings, then the keys below
+//     actorHidden: [64, 64]
+//     valueHidden: [64, 64]
+//     actorLearningRate: 3.0e-4
+//     valueLearningRate: 3.0e-4
+//     gamma: 0.99
+//     lambda: 0.95             # GAE
+//     clipRatio: 0.2
+//     valueClip: 0.2           # optional; unclipped value loss without it
+//     entropyCoefficient: 0
+//     rolloutSteps: 2048       # environment steps per environment between updates
+//     epochs: 10
+//     minibatches: 32          # per epoch
+//     maxGradNorm: 0.5         # 0: no clipping
 //   training:
 //     episodes: 200
 //     environments: 2          # side by side, one thread (core) each
@@ -42,6 +57,7 @@
 
 #include "core/Registry.hpp"
 #include "io/Dictionary.hpp"
+#include "rl/PpoAgent.hpp"
 #include "rl/SacAgent.hpp"
 #include "rl/StateLifter.hpp"
 
@@ -61,6 +77,7 @@ struct AgentProperties {
     std::string stateType = "dynamicFeature";
     StateLifterSettings lifter;
     SacSettings sac;
+    PpoSettings ppo;
     TrainingPlan training;
 
     /// Reads the dictionary (and checks that every key was used); InputError naming file:line:key.

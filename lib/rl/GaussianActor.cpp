@@ -27,6 +27,7 @@ void GaussianActor<S>::sample(const Eigen::Ref<const Matrix>& states, const Eige
     ws.noise_ = noise;
     ws.sigma_.resize(m, batch);
     ws.action_.resize(m, batch);
+    ws.preSquash_.resize(m, batch);
     ws.logProb_.resize(batch);
     const S halfLog2Pi = S(0.5 * std::log(2.0 * std::numbers::pi));
     for (Eigen::Index j = 0; j < batch; ++j) {
@@ -38,6 +39,7 @@ void GaussianActor<S>::sample(const Eigen::Ref<const Matrix>& states, const Eige
             const S u = out(k, j) + sigma * eps;
             ws.sigma_(k, j) = sigma;
             ws.action_(k, j) = std::tanh(u);
+            ws.preSquash_(k, j) = u;
             logProb += -S(0.5) * eps * eps - logStd - halfLog2Pi - logOneMinusTanhSquared(u);
         }
         ws.logProb_[j] = logProb;
@@ -63,6 +65,53 @@ void GaussianActor<S>::backward(Workspace& ws, const Eigen::Ref<const Matrix>& a
             ws.outputGradient_(m + k, j) = clamped ? S(0) : gU * ws.sigma_(k, j) * ws.noise_(k, j) - gP;
         }
     }
+    net_.backward(ws.net_, ws.outputGradient_, &parameterGradient);
+}
+
+template <class S>
+void GaussianActor<S>::likelihood(const Eigen::Ref<const Matrix>& states, const Eigen::Ref<const Matrix>& preSquash,
+                                  Workspace& ws) const {
+    const Matrix& out = net_.forward(states, ws.net_);
+    const int m = actionSize();
+    const Eigen::Index batch = states.cols();
+    ws.noise_.resize(m, batch); // z = (u - mu) / sigma
+    ws.sigma_.resize(m, batch);
+    ws.logProb_.resize(batch);
+    ws.entropy_.resize(batch);
+    const S halfLog2Pi = S(0.5 * std::log(2.0 * std::numbers::pi));
+    for (Eigen::Index j = 0; j < batch; ++j) {
+        S logProb = 0, entropy = 0;
+        for (int k = 0; k < m; ++k) {
+            const S logStd = std::clamp(out(m + k, j), S(logStdMin), S(logStdMax));
+            const S sigma = std::exp(logStd);
+            const S u = preSquash(k, j);
+            const S z = (u - out(k, j)) / sigma;
+            ws.noise_(k, j) = z;
+            ws.sigma_(k, j) = sigma;
+            logProb += -S(0.5) * z * z - logStd - halfLog2Pi - logOneMinusTanhSquared(u);
+            entropy += logStd + S(0.5) + halfLog2Pi;
+        }
+        ws.logProb_[j] = logProb;
+        ws.entropy_[j] = entropy;
+    }
+}
+
+template <class S>
+void GaussianActor<S>::backwardLikelihood(Workspace& ws, const Eigen::Ref<const RowVector>& logProbGradient,
+                                          const Eigen::Ref<const RowVector>& entropyGradient,
+                                          Vector& parameterGradient) const {
+    const int m = actionSize();
+    const Eigen::Index batch = ws.noise_.cols();
+    const Matrix& out = ws.net_.output();
+    ws.outputGradient_.resize(2 * m, batch);
+    for (Eigen::Index j = 0; j < batch; ++j)
+        for (int k = 0; k < m; ++k) {
+            const S z = ws.noise_(k, j);
+            const S rawLogStd = out(m + k, j);
+            const bool clamped = rawLogStd < S(logStdMin) || rawLogStd > S(logStdMax);
+            ws.outputGradient_(k, j) = logProbGradient[j] * z / ws.sigma_(k, j);
+            ws.outputGradient_(m + k, j) = clamped ? S(0) : logProbGradient[j] * (z * z - S(1)) + entropyGradient[j];
+        }
     net_.backward(ws.net_, ws.outputGradient_, &parameterGradient);
 }
 

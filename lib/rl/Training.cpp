@@ -89,7 +89,7 @@ void train(Agent& agent, const std::vector<Environment*>& envs, StateLifter& lif
         while (!over) {
             // The states with the statistics of now, as the minibatches of the next updates will have them.
             for (std::size_t i = 0; i < n; ++i)
-                actions[i] = agent.explore(lifter.state(static_cast<int>(i)));
+                actions[i] = agent.explore(lifter.state(static_cast<int>(i)), static_cast<int>(i));
             const double stepStart = wallTime();
             stepSideBySide(envs, actions, steps);
             environmentSeconds += wallTime() - stepStart;
