@@ -4,6 +4,16 @@
 
 namespace dfdrl::rl {
 
+void SettingCheck::operator()(bool ok, const char* name, const std::string& value, const char* range) const {
+    if (!ok)
+        throw InputError(fmt::format("{} setting {} = {} is out of range: {}", algorithm_, name, value, range));
+}
+
+void SettingCheck::layers(const std::vector<int>& widths, const char* name) const {
+    for (const int n : widths)
+        (*this)(n > 0, name, fmt::format("{}", widths), "layer widths must be positive");
+}
+
 Eigen::VectorXd Agent::act(const Eigen::Ref<const Eigen::VectorXd>& state) const {
     return actor().deterministic(state.cast<Real>()).col(0).cast<double>();
 }

@@ -28,6 +28,19 @@ struct Experience {
     bool truncated = false;  // the episode was cut (a time limit): the next state still has a value
 };
 
+/// The checks of an agent's Settings::validate(): an InputError "<algorithm> setting <name> = <value> is out of
+/// range: <range>" for the first that fails.
+class SettingCheck {
+public:
+    explicit SettingCheck(std::string algorithm) : algorithm_(std::move(algorithm)) {}
+    void operator()(bool ok, const char* name, const std::string& value, const char* range) const;
+    /// Hidden-layer widths, which must be positive.
+    void layers(const std::vector<int>& widths, const char* name) const;
+
+private:
+    std::string algorithm_;
+};
+
 class Agent {
 public:
     struct Counters {

@@ -48,14 +48,9 @@ PpoSettings PpoSettings::rabault2019() {
 }
 
 void PpoSettings::validate() const {
-    const auto check = [](bool ok, const char* name, const std::string& value, const char* range) {
-        if (!ok)
-            throw InputError(fmt::format("PPO setting {} = {} is out of range: {}", name, value, range));
-    };
-    for (const std::vector<int>* hidden : {&actorHidden, &valueHidden})
-        for (const int n : *hidden)
-            check(n > 0, hidden == &actorHidden ? "actorHidden" : "valueHidden", fmt::format("{}", *hidden),
-                  "layer widths must be positive");
+    const SettingCheck check("PPO");
+    check.layers(actorHidden, "actorHidden");
+    check.layers(valueHidden, "valueHidden");
     check(actorLearningRate > 0, "actorLearningRate", fmt::format("{}", actorLearningRate), "> 0");
     check(valueLearningRate > 0, "valueLearningRate", fmt::format("{}", valueLearningRate), "> 0");
     check(gamma >= 0 && gamma <= 1, "gamma", fmt::format("{}", gamma), "[0, 1]");
@@ -171,6 +166,15 @@ std::string PpoAgent::describe() const {
                        fmt::join(s.actorHidden, "x"), fmt::join(s.valueHidden, "x"), s.actorLearningRate,
                        s.valueLearningRate, s.gamma, s.lambda, s.clipRatio, s.entropyCoefficient, s.rolloutSteps,
                        s.epochs, s.minibatches, s.maxGradNorm > 0 ? fmt::format("{:g}", s.maxGradNorm) : "unclipped");
+}
+
+template <class R, class F> void PpoAgent::forEachArray(R& r, F&& f) {
+    f(r.states.data(), r.states.rows());
+    f(r.preSquash.data(), r.preSquash.rows());
+    f(r.nextStates.data(), r.nextStates.rows());
+    f(r.rewards.data(), 1);
+    f(r.terminated.data(), 1);
+    f(r.ended.data(), 1);
 }
 
 PpoAgent::Rollout PpoAgent::emptyRollout() const {
@@ -376,12 +380,7 @@ void PpoAgent::write(BinaryWriter& out) const {
     out.beginSection("ppoRollouts");
     for (const Rollout& r : rollouts_) {
         out.write<std::int32_t>(r.size);
-        out.writeArray(r.states.data(), r.states.rows(), r.size);
-        out.writeArray(r.preSquash.data(), r.preSquash.rows(), r.size);
-        out.writeArray(r.nextStates.data(), r.nextStates.rows(), r.size);
-        out.writeArray(r.rewards.data(), 1, r.size);
-        out.writeArray(r.terminated.data(), 1, r.size);
-        out.writeArray(r.ended.data(), 1, r.size);
+        forEachArray(r, [&](const auto* data, Eigen::Index rows) { out.writeArray(data, rows, r.size); });
     }
     out.endSection();
 
@@ -422,12 +421,7 @@ void PpoAgent::read(BinaryReader& in) {
         r.size = in.read<std::int32_t>();
         if (r.size < 0 || r.size > settings_.rolloutSteps)
             in.fail(fmt::format("a rollout of {} steps (at most {})", r.size, settings_.rolloutSteps));
-        in.readArray(r.states.data(), r.states.rows(), r.size);
-        in.readArray(r.preSquash.data(), r.preSquash.rows(), r.size);
-        in.readArray(r.nextStates.data(), r.nextStates.rows(), r.size);
-        in.readArray(r.rewards.data(), 1, r.size);
-        in.readArray(r.terminated.data(), 1, r.size);
-        in.readArray(r.ended.data(), 1, r.size);
+        forEachArray(r, [&](auto* data, Eigen::Index rows) { in.readArray(data, rows, r.size); });
     }
     in.leaveSection();
 

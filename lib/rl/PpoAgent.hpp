@@ -130,6 +130,8 @@ private:
         int size = 0;
     };
     Rollout emptyRollout() const;
+    /// f(data, rows) for each of a rollout's arrays (of r.size columns), in file order: write and read share it.
+    template <class R, class F> static void forEachArray(R& r, F&& f);
     /// The value network on stored states, through the state transform.
     RowVectorX<Real> valuesOfStored(const MatrixX<Real>& stored) const;
 

@@ -17,14 +17,9 @@ SacNetworks<Real> makeNetworks(int stateSize, int actionSize, const SacSettings&
 } // namespace
 
 void SacSettings::validate() const {
-    const auto check = [](bool ok, const char* name, const std::string& value, const char* range) {
-        if (!ok)
-            throw InputError(fmt::format("SAC setting {} = {} is out of range: {}", name, value, range));
-    };
-    for (const std::vector<int>* hidden : {&actorHidden, &criticHidden})
-        for (const int n : *hidden)
-            check(n > 0, hidden == &actorHidden ? "actorHidden" : "criticHidden", fmt::format("{}", *hidden),
-                  "layer widths must be positive");
+    const SettingCheck check("SAC");
+    check.layers(actorHidden, "actorHidden");
+    check.layers(criticHidden, "criticHidden");
     check(actorLearningRate > 0, "actorLearningRate", fmt::format("{}", actorLearningRate), "> 0");
     check(criticLearningRate > 0, "criticLearningRate", fmt::format("{}", criticLearningRate), "> 0");
     check(alphaLearningRate > 0, "alphaLearningRate", fmt::format("{}", alphaLearningRate), "> 0");
