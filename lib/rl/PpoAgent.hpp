@@ -31,8 +31,9 @@
 namespace dfdrl::rl {
 
 /// Defaults: the PPO paper's MuJoCo settings (Schulman et al. 2017, Table 3: horizon 2048, Adam 3e-4, 10 epochs,
-/// minibatch 64 = 2048 / 32, gamma 0.99, lambda 0.95, clip 0.2, networks 64 x 64, no entropy bonus); gradient
-/// clipping at 0.5 as OpenAI Baselines' ppo2 and SB3 (the paper gives none).  docs/rl.md lists every key.
+/// minibatch 64 = 2048 / 32, gamma 0.99, lambda 0.95; section 6.1: clip 0.2, two hidden layers of 64, no entropy
+/// bonus); gradient clipping at 0.5 as OpenAI Baselines' ppo2 and SB3 (the paper gives none).  docs/rl.md lists
+/// every key with its source.
 struct PpoSettings {
     std::vector<int> actorHidden{64, 64};
     std::vector<int> valueHidden{64, 64};

@@ -186,3 +186,29 @@ TEST(DrlApplications, ResumeWithOtherEnvironmentsOrSensorsIsRefused) {
         << r.output;
     EXPECT_NE(r.output.find("theta 150"), std::string::npos) << r.output;
 }
+
+// PPO trains through the same dfTrain (with its own diagnostics), and its checkpoint does not resume as SAC's.
+TEST(DrlApplications, PpoTrainsAndResumeWithAnotherAlgorithmIsRefused) {
+    const fs::path dir = trainingCase("ppoThenSac", 2);
+    const std::string sacAgent = std::regex_replace(smallAgent, std::regex("EPISODES"), "2");
+    std::ofstream(dir / "constant/agentProperties")
+        << std::regex_replace(sacAgent, std::regex("sac:\n  actorHidden: \\[16, 16\\]\n  criticHidden: \\[16, 16\\]\n"
+                                                   "  batchSize: 16\n  warmupSteps: 10\n"),
+                              "algorithm: PPO\nppo:\n  actorHidden: [16, 16]\n  valueHidden: [16, 16]\n"
+                              "  rolloutSteps: 4\n  minibatches: 2\n");
+    RunResult r = app("dfTrain", dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("agent       : PPO on the dynamicFeature state"), std::string::npos) << r.output;
+    std::ifstream diagnostics(dir / "training/diagnostics.dat");
+    const std::string text{std::istreambuf_iterator<char>(diagnostics), std::istreambuf_iterator<char>()};
+    EXPECT_NE(text.find("PPO diagnostics"), std::string::npos) << text;
+    EXPECT_NE(text.find("policyLoss\tvalueLoss"), std::string::npos) << text;
+
+    std::ofstream(dir / "constant/agentProperties") << sacAgent;
+    r = app("dfTrain", dir, "-resume");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find((dir / "training/checkpoint").string() + ": the checkpoint was written by a PPO agent, "
+                                                                     "but this training's algorithm is SAC"),
+              std::string::npos)
+        << r.output;
+}
