@@ -194,7 +194,8 @@ void PpoAgent::setStreams(int n) {
         return;
     for (const Rollout& r : rollouts_)
         if (r.size > 0)
-            throw Error(fmt::format("PPO agent: {} streams asked for with {} unfinished rollouts", n, rollouts_.size()));
+            throw Error(fmt::format("PPO agent: {} streams asked for while the rollouts of {} are unfinished", n,
+                                    rollouts_.size()));
     rollouts_.assign(static_cast<std::size_t>(n), emptyRollout());
     pendingState_.assign(static_cast<std::size_t>(n), VectorX<Real>());
     pendingPreSquash_.assign(static_cast<std::size_t>(n), VectorX<Real>());

@@ -1,5 +1,5 @@
-// dfTrain: trains a Soft Actor-Critic agent with dynamic-feature states to control the jets
-// (paper Algorithm 1).
+// dfTrain: trains an agent (Soft Actor-Critic by default, or PPO: `algorithm:` in agentProperties) with
+// dynamic-feature states to control the jets (paper Algorithm 1).
 //
 //   dfTrain [-case DIR] [-resume]
 //
@@ -15,7 +15,7 @@
 using namespace dfdrl;
 
 int main(int argc, char** argv) {
-    return runApplication(argc, argv, "dfTrain", "Trains a DF-SAC agent on the cylinder's jets.",
+    return runApplication(argc, argv, "dfTrain", "Trains a DF-SAC (or PPO) agent on the cylinder's jets.",
                           {{"resume", false, "go on from training/checkpoint"}}, [](const ApplicationArgs& args) {
         DrlTraining training(args.caseDir, args.has("resume"));
         for (const std::string& line : training.describe())
