@@ -187,7 +187,8 @@ TEST(DrlApplications, ResumeWithOtherEnvironmentsOrSensorsIsRefused) {
     EXPECT_NE(r.output.find("theta 150"), std::string::npos) << r.output;
 }
 
-// PPO trains through the same dfTrain (with its own diagnostics), and its checkpoint does not resume as SAC's.
+// PPO trains through the same dfTrain (with its own diagnostics), dfEval runs its policy, and its checkpoint does
+// not resume as SAC's.
 TEST(DrlApplications, PpoTrainsAndResumeWithAnotherAlgorithmIsRefused) {
     const fs::path dir = trainingCase("ppoThenSac", 2);
     const std::string sacAgent = std::regex_replace(smallAgent, std::regex("EPISODES"), "2");
@@ -203,6 +204,9 @@ TEST(DrlApplications, PpoTrainsAndResumeWithAnotherAlgorithmIsRefused) {
     const std::string text{std::istreambuf_iterator<char>(diagnostics), std::istreambuf_iterator<char>()};
     EXPECT_NE(text.find("PPO diagnostics"), std::string::npos) << text;
     EXPECT_NE(text.find("policyLoss\tvalueLoss"), std::string::npos) << text;
+    const RunResult eval = app("dfEval", dir, "-actions 2");
+    ASSERT_EQ(eval.status, 0) << eval.output;
+    EXPECT_NE(eval.output.find("drag reduction"), std::string::npos) << eval.output;
 
     std::ofstream(dir / "constant/agentProperties") << sacAgent;
     r = app("dfTrain", dir, "-resume");

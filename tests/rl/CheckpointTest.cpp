@@ -150,6 +150,25 @@ TEST_F(CheckpointTest, CheckpointOfAnotherSizeIsAnIOErrorStatingBothSizes) {
     EXPECT_NE(message.find("9 x 16 x 8 x 1"), std::string::npos) << message;
 }
 
+// Checkpoints from before the algorithm was recorded are SAC's: they resume a SAC agent as before.
+TEST_F(CheckpointTest, ACheckpointWithoutTheAlgorithmRecordIsSacs) {
+    Pendulum env;
+    SacAgent agent(stateSize, 1, smallSettings(), 1);
+    StateLifter lifter = pendulumLifter();
+    train(agent, env, lifter, {.maxEpisodes = 1});
+    BinaryWriter out(FileKind::checkpoint); // the layout of the earlier versions
+    out.beginSection("stateLifter");
+    lifter.write(out);
+    out.endSection();
+    agent.write(out);
+    out.commit(dir_ / "old.ckpt");
+    SacAgent resumed(stateSize, 1, smallSettings(), 2);
+    StateLifter resumedLifter = pendulumLifter();
+    readCheckpoint(dir_ / "old.ckpt", resumed, resumedLifter);
+    EXPECT_EQ(resumed.counters().envSteps, agent.counters().envSteps);
+    EXPECT_EQ(resumed.actor().network().parameters(), agent.actor().network().parameters());
+}
+
 TEST_F(CheckpointTest, PolicyFileRoundTripGivesTheSameActions) {
     SacAgent agent(stateSize, 1, smallSettings(), 2);
     StateLifter lifter = pendulumLifter();
