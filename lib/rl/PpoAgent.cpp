@@ -298,8 +298,8 @@ std::vector<double> PpoAgent::update() {
         }
     }
     const double mean = double(advantages.mean());
-    const double std = std::sqrt(double((advantages.array() - Real(mean)).square().mean()));
-    advantages = ((advantages.array() - Real(mean)) / Real(std + 1e-8)).matrix();
+    const double spread = std::sqrt(double((advantages.array() - Real(mean)).square().mean()));
+    advantages = ((advantages.array() - Real(mean)) / Real(spread + 1e-8)).matrix();
 
     // 3. epochs of shuffled minibatches
     std::vector<Eigen::Index> order(static_cast<std::size_t>(total));
