@@ -28,10 +28,11 @@ const std::string evaluationHeader = std::string(
     "# episodes\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
 
 std::string diagnosticsHeader(const rl::Agent& agent) {
-    return fmt::format("# DF-DRL training (dfTrain): {} diagnostics, one row per episode that updated the agent:\n"
-                       "# means over its steps' updates; docs/rl.md says what they are\n"
-                       "{}\n# episode\tenvironment\tenvSteps\tupdates\t{}\n",
-                       agent.algorithm(), oneBasedMark, fmt::join(agent.diagnosticNames(), "\t"));
+    return fmt::format(
+        "# DF-DRL training (dfTrain): {} diagnostics, one row per episode that updated the agent:\n"
+        "# means over its steps' updates; docs/rl.md says what they are\n"
+        "{}\n# episode\tenvironment\tenvSteps\tupdates\t{}\n",
+        agent.algorithm(), oneBasedMark, fmt::join(agent.diagnosticNames(), "\t"));
 }
 
 /// The mean C_D, C_L, std C_L, mean |C_L| and the drag reduction of an episode's info means.
@@ -98,10 +99,11 @@ DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
     try {
         agent_ = rl::makeAgent(properties_, lifter_->stateSize(), env.actionSize());
     } catch (const std::bad_alloc&) {
-        throw InputError(fmt::format("{}: out of memory creating the {} agent for states of {} values (for SAC: "
-                                     "sac.bufferSize {} transitions of them)",
-                                     CaseDirectory(case_).constant("agentProperties").string(), properties_.algorithm,
-                                     lifter_->stateSize(), properties_.sac.bufferSize));
+        throw InputError(
+            fmt::format("{}: out of memory creating the {} agent for states of {} values (for SAC: "
+                        "sac.bufferSize {} transitions of them)",
+                        CaseDirectory(case_).constant("agentProperties").string(), properties_.algorithm,
+                        lifter_->stateSize(), properties_.sac.bufferSize));
     }
     std::filesystem::create_directories(output_);
     if (resume) {

@@ -6,7 +6,8 @@ namespace dfdrl::rl {
 
 void SettingCheck::operator()(bool ok, const char* name, const std::string& value, const char* range) const {
     if (!ok)
-        throw InputError(fmt::format("{} setting {} = {} is out of range: {}", algorithm_, name, value, range));
+        throw InputError(
+            fmt::format("{} setting {} = {} is out of range: {}", algorithm_, name, value, range));
 }
 
 void SettingCheck::layers(const std::vector<int>& widths, const char* name) const {

@@ -1,13 +1,14 @@
 #pragma once
-// A learning agent as the training loop (rl/Training.hpp), checkpoints (rl/Checkpoint.hpp) and dfTrain drive it,
-// whatever its algorithm; `algorithm:` in constant/agentProperties picks one by name (agents() in
-// rl/AgentProperties.hpp).  Every agent's policy is a tanh-squashed GaussianActor, so policy files, dfEval and
-// the deterministic evaluation do not depend on the algorithm.
+// A learning agent as the training loop (rl/Training.hpp), checkpoints (rl/Checkpoint.hpp) and dfTrain drive
+// it, whatever its algorithm; `algorithm:` in constant/agentProperties picks one by name (agents() in
+// rl/AgentProperties.hpp).  Every agent's policy is a tanh-squashed GaussianActor, so policy files, dfEval
+// and the deterministic evaluation do not depend on the algorithm.
 //
 // With N environments side by side (N streams, setStreams), one step of the loop is
 //   a_i = explore(state_i, i) for every i;  the environments step;
 //   for every i: observe(step_i, i); setStateTransform(lifter.transform()); learn()
-// always in this order, so that an agent's random numbers are drawn in a fixed order (a seed reproduces a run).
+// always in this order, so that an agent's random numbers are drawn in a fixed order (a seed reproduces a
+// run).
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,8 +29,8 @@ struct Experience {
     bool truncated = false;  // the episode was cut (a time limit): the next state still has a value
 };
 
-/// The checks of an agent's Settings::validate(): an InputError "<algorithm> setting <name> = <value> is out of
-/// range: <range>" for the first that fails.
+/// The checks of an agent's Settings::validate(): an InputError "<algorithm> setting <name> = <value> is out
+/// of range: <range>" for the first that fails.
 class SettingCheck {
 public:
     explicit SettingCheck(std::string algorithm) : algorithm_(std::move(algorithm)) {}
@@ -68,8 +69,8 @@ public:
     virtual void observe(const Experience& step, int stream = 0) = 0;
     /// How stored states become the networks' inputs (StateLifter::transform(); the identity until set).
     virtual void setStateTransform(const StateTransform& t) = 0;
-    /// Counts one environment step and learns if the algorithm says so now; returns the diagnostics of what it
-    /// did (in the order of diagnosticNames()), none if it did not learn.
+    /// Counts one environment step and learns if the algorithm says so now; returns the diagnostics of what
+    /// it did (in the order of diagnosticNames()), none if it did not learn.
     virtual std::optional<std::vector<double>> learn() = 0;
     virtual const std::vector<std::string>& diagnosticNames() const = 0;
     void countEpisode() { ++counters_.episodes; }

@@ -1,7 +1,7 @@
 #include "rl/AgentProperties.hpp"
 
-#include <cstdint>
 #include <cctype>
+#include <cstdint>
 #include <limits>
 
 #include <unistd.h>
@@ -85,8 +85,9 @@ SacSettings readSac(const Dictionary& d) {
 }
 
 PpoSettings readPpo(const Dictionary& d) {
-    PpoSettings s = d.getChoiceOr("preset", "none", {"none", "rabault2019"}) == "rabault2019" ? PpoSettings::rabault2019()
-                                                                                             : PpoSettings{};
+    PpoSettings s = d.getChoiceOr("preset", "none", {"none", "rabault2019"}) == "rabault2019"
+                        ? PpoSettings::rabault2019()
+                        : PpoSettings{};
     s.actorHidden = d.getOr<std::vector<int>>("actorHidden", s.actorHidden);
     s.valueHidden = d.getOr<std::vector<int>>("valueHidden", s.valueHidden);
     s.actorLearningRate = d.getInRangeOr("actorLearningRate", s.actorLearningRate, 1e-300, 1.0);
@@ -101,8 +102,9 @@ PpoSettings readPpo(const Dictionary& d) {
     s.epochs = d.getAtLeastOr<int>("epochs", s.epochs, 1);
     s.minibatches = d.getAtLeastOr<int>("minibatches", s.minibatches, 1);
     if (s.minibatches > s.rolloutSteps)
-        throw d.error("minibatches", fmt::format("{} minibatches of a rollout of {} steps: some would be empty",
-                                                 s.minibatches, s.rolloutSteps));
+        throw d.error("minibatches",
+                      fmt::format("{} minibatches of a rollout of {} steps: some would be empty",
+                                  s.minibatches, s.rolloutSteps));
     s.maxGradNorm = d.getInRangeOr("maxGradNorm", s.maxGradNorm, 0.0, 1e300);
     try {
         s.validate();

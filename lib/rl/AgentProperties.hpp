@@ -3,8 +3,8 @@
 // settings, the state lifting, and how long and how wide to train.  Every key is optional; the
 // defaults are the paper's (Table A2; docs/rl.md says where each comes from).
 //
-//   algorithm: SAC             # SAC | PPO (agents() below); only that algorithm's block (sac: or ppo:) may be given
-//   state:
+//   algorithm: SAC             # SAC | PPO (agents() below); only that algorithm's block (sac: or ppo:) may
+//   be given state:
 //     type: dynamicFeature     # dynamicFeature (the paper's DF-SAC) | vanilla (current readings only)
 //     history: 30              # M rows (dynamicFeature only)
 //     sensorScale: 1           # α, the sensor columns' scale
@@ -26,7 +26,8 @@
 //     warmupSteps: 1000        # environment steps of uniform random actions before learning
 //     updatesPerStep: 1
 //     nStep: 1
-//   ppo:                       # algorithm: PPO only (rl/PpoAgent.hpp; docs/rl.md gives every default's source)
+//   ppo:                       # algorithm: PPO only (rl/PpoAgent.hpp; docs/rl.md gives every default's
+//   source)
 //     preset: rabault2019      # optional: start from the 2019 cylinder study's settings, then the keys below
 //     actorHidden: [64, 64]
 //     valueHidden: [64, 64]

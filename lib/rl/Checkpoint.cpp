@@ -38,9 +38,10 @@ void readCheckpoint(const std::filesystem::path& file, Agent& agent, StateLifter
         in.leaveSection();
     }
     if (algorithm != agent.algorithm())
-        throw InputError(fmt::format("{}: the checkpoint was written by a {} agent, but this training's algorithm is "
-                                     "{}: resume with 'algorithm: {}', or start the {} training in another folder",
-                                     file.string(), algorithm, agent.algorithm(), algorithm, agent.algorithm()));
+        throw InputError(
+            fmt::format("{}: the checkpoint was written by a {} agent, but this training's algorithm is "
+                        "{}: resume with 'algorithm: {}', or start the {} training in another folder",
+                        file.string(), algorithm, agent.algorithm(), algorithm, agent.algorithm()));
     StateLifter stored = readLifter(in);
     if (stored.legacyStandardised())
         throw IOError(fmt::format(

@@ -69,8 +69,8 @@ void GaussianActor<S>::backward(Workspace& ws, const Eigen::Ref<const Matrix>& a
 }
 
 template <class S>
-void GaussianActor<S>::likelihood(const Eigen::Ref<const Matrix>& states, const Eigen::Ref<const Matrix>& preSquash,
-                                  Workspace& ws) const {
+void GaussianActor<S>::likelihood(const Eigen::Ref<const Matrix>& states,
+                                  const Eigen::Ref<const Matrix>& preSquash, Workspace& ws) const {
     const Matrix& out = net_.forward(states, ws.net_);
     const int m = actionSize();
     const Eigen::Index batch = states.cols();
@@ -110,7 +110,8 @@ void GaussianActor<S>::backwardLikelihood(Workspace& ws, const Eigen::Ref<const 
             const S rawLogStd = out(m + k, j);
             const bool clamped = rawLogStd < S(logStdMin) || rawLogStd > S(logStdMax);
             ws.outputGradient_(k, j) = logProbGradient[j] * z / ws.sigma_(k, j);
-            ws.outputGradient_(m + k, j) = clamped ? S(0) : logProbGradient[j] * (z * z - S(1)) + entropyGradient[j];
+            ws.outputGradient_(m + k, j) =
+                clamped ? S(0) : logProbGradient[j] * (z * z - S(1)) + entropyGradient[j];
         }
     net_.backward(ws.net_, ws.outputGradient_, &parameterGradient);
 }

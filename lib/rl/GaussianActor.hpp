@@ -13,11 +13,12 @@
 //   dL/du_k  = gA_k (1 - a_k^2) + gP 2 a_k                [d log(1 - tanh^2 u)/du = -2 tanh u]
 //   dL/dmu_k = dL/du_k,   dL/dl_k = (dL/du_k sigma_k eps_k - gP) [l_k not clamped]
 // The deterministic (evaluation) action is tanh(mu).
-// likelihood() is the other direction, for PPO's ratio: log pi of a given pre-squash action u, z = (u - mu) / sigma,
+// likelihood() is the other direction, for PPO's ratio: log pi of a given pre-squash action u,
+// with z = (u - mu) / sigma,
 //   log pi(tanh u|s) = sum_k [ -z_k^2 / 2 - l_k - log(2 pi) / 2 - log(1 - tanh^2 u_k) ]
 //   d log pi/dmu_k = z_k / sigma_k,   d log pi/dl_k = z_k^2 - 1,
-// and the entropy of the Gaussian before the squashing, H = sum_k (l_k + (1 + log(2 pi)) / 2), dH/dl_k = 1 (that of
-// the squashed one has no closed form).
+// and the entropy of the Gaussian before the squashing, H = sum_k (l_k + (1 + log(2 pi)) / 2), dH/dl_k = 1
+// (that of the squashed one has no closed form).
 #include "rl/Mlp.hpp"
 
 namespace dfdrl::rl {
@@ -36,7 +37,7 @@ public:
         const Matrix& action() const { return action_; }      // a, actionSize x batch
         const Matrix& preSquash() const { return preSquash_; } // u (a = tanh u), after sample()
         const RowVector& logProb() const { return logProb_; } // log pi(a|s), 1 x batch
-        const RowVector& entropy() const { return entropy_; } // H of the unsquashed Gaussian, after likelihood()
+        const RowVector& entropy() const { return entropy_; } // H before the squashing, by likelihood()
 
     private:
         friend class GaussianActor;
@@ -63,7 +64,8 @@ public:
                     Workspace& ws) const;
     /// After likelihood(): the gradient of L wrt the network parameters, from dL/dlog pi and dL/dH.
     void backwardLikelihood(Workspace& ws, const Eigen::Ref<const RowVector>& logProbGradient,
-                            const Eigen::Ref<const RowVector>& entropyGradient, Vector& parameterGradient) const;
+                            const Eigen::Ref<const RowVector>& entropyGradient,
+                            Vector& parameterGradient) const;
     /// tanh(mu) for each column of `states`.
     Matrix deterministic(const Eigen::Ref<const Matrix>& states) const;
 

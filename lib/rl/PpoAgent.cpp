@@ -20,8 +20,8 @@ template <class S> double clipNorm(VectorX<S>& g, double maxNorm) {
 GaussianActor<Real> makeActor(int stateSize, int actionSize, const PpoSettings& s, Rng& rng) {
     s.validate();
     if (stateSize < 1 || actionSize < 1)
-        throw InputError(fmt::format("PPO agent: state size ({}) and action size ({}) must be positive", stateSize,
-                                     actionSize));
+        throw InputError(fmt::format("PPO agent: state size ({}) and action size ({}) must be positive",
+                                     stateSize, actionSize));
     return GaussianActor<Real>(stateSize, actionSize, s.actorHidden, rng);
 }
 
@@ -29,7 +29,8 @@ GaussianActor<Real> makeActor(int stateSize, int actionSize, const PpoSettings& 
 
 PpoSettings PpoSettings::rabault2019() {
     // Rabault et al. 2019, their repository jerabaul29/Cylinder2DFlowControlDRL,
-    // Cylinder2DFlowControlWithRL/ANN_controlled_flow_learning/perform_learning.py (Tensorforce 0.4 PPOAgent):
+    // Cylinder2DFlowControlWithRL/ANN_controlled_flow_learning/perform_learning.py (Tensorforce 0.4
+    // PPOAgent):
     PpoSettings s;
     s.actorHidden = {512, 512};  // network_spec: two dense layers of 512
     s.valueHidden = {32, 32};    // baseline: mlp, sizes [32, 32]
@@ -39,11 +40,13 @@ PpoSettings PpoSettings::rabault2019() {
     s.clipRatio = 0.2;           // likelihood_ratio_clipping
     s.entropyCoefficient = 0.01; // entropy_regularization
     s.rolloutSteps = 20 * 80;    // update_mode: batch_size 20 episodes of nb_actuations = 80 actions (env.py)
-    // optimization_steps 25 on a subsampling_fraction 0.2 of the batch: 25 steps of a fifth, here 5 epochs of 5.
+    // optimization_steps 25 on a subsampling_fraction 0.2 of the batch: 25 steps of a fifth, here 5 epochs
+    // of 5.
     s.epochs = 5;
     s.minibatches = 5;
     s.maxGradNorm = 0.0; // no gradient clipping in their optimisers
-    // gamma: not set in their script (Tensorforce's default; docs/rl.md); valueClip none (Tensorforce clips none).
+    // gamma: not set in their script (Tensorforce's default; docs/rl.md); valueClip none (Tensorforce clips
+    // none).
     return s;
 }
 
@@ -93,8 +96,8 @@ PpoPolicyLoss ppoPolicyLoss(const GaussianActor<S>& actor, const Eigen::Ref<cons
         const double logRatio = double(ws.logProb()[j]) - double(oldLogProb[j]);
         const double rho = std::exp(logRatio), a = double(advantages[j]);
         const double clipped = std::clamp(rho, 1.0 - clipRatio, 1.0 + clipRatio);
-        // The unclipped term is the minimum (and carries the gradient) unless the ratio has left the range in the
-        // direction the advantage pushes it.
+        // The unclipped term is the minimum (and carries the gradient) unless the ratio has left the range in
+        // the direction the advantage pushes it.
         const bool unclippedIsMin = rho * a <= clipped * a;
         result.loss -= std::min(rho * a, clipped * a) / b;
         logProbGradient[j] = static_cast<S>(unclippedIsMin ? -rho * a / b : 0.0);
@@ -104,7 +107,8 @@ PpoPolicyLoss ppoPolicyLoss(const GaussianActor<S>& actor, const Eigen::Ref<cons
     }
     result.loss -= entropyCoefficient * result.entropy;
     if (gradient) {
-        const RowVectorX<S> entropyGradient = RowVectorX<S>::Constant(batch, static_cast<S>(-entropyCoefficient / b));
+        const RowVectorX<S> entropyGradient =
+            RowVectorX<S>::Constant(batch, static_cast<S>(-entropyCoefficient / b));
         actor.backwardLikelihood(ws, logProbGradient, entropyGradient, *gradient);
     }
     return result;
@@ -112,8 +116,9 @@ PpoPolicyLoss ppoPolicyLoss(const GaussianActor<S>& actor, const Eigen::Ref<cons
 
 template <class S>
 double ppoValueLoss(const Mlp<S>& value, const Eigen::Ref<const MatrixX<S>>& states,
-                    const Eigen::Ref<const RowVectorX<S>>& returns, const Eigen::Ref<const RowVectorX<S>>& oldValues,
-                    std::optional<double> valueClip, typename Mlp<S>::Workspace& ws, VectorX<S>* gradient) {
+                    const Eigen::Ref<const RowVectorX<S>>& returns,
+                    const Eigen::Ref<const RowVectorX<S>>& oldValues, std::optional<double> valueClip,
+                    typename Mlp<S>::Workspace& ws, VectorX<S>* gradient) {
     const MatrixX<S>& v = value.forward(states, ws);
     const Eigen::Index batch = states.cols();
     const double b = double(batch);
@@ -124,7 +129,8 @@ double ppoValueLoss(const Mlp<S>& value, const Eigen::Ref<const MatrixX<S>>& sta
         double error = vj - r, slope = 1.0; // d(error)/dV
         if (valueClip) {
             const double change = vj - double(oldValues[j]);
-            const double clippedError = double(oldValues[j]) + std::clamp(change, -*valueClip, *valueClip) - r;
+            const double clippedError =
+                double(oldValues[j]) + std::clamp(change, -*valueClip, *valueClip) - r;
             if (clippedError * clippedError > error * error) {
                 error = clippedError;
                 slope = std::abs(change) < *valueClip ? 1.0 : 0.0;
@@ -139,14 +145,14 @@ double ppoValueLoss(const Mlp<S>& value, const Eigen::Ref<const MatrixX<S>>& sta
 }
 
 // The agent runs them in Real, the gradient checks in double.
-#define DFDRL_PPO_LOSSES(S)                                                                                        \
-    template PpoPolicyLoss ppoPolicyLoss<S>(const GaussianActor<S>&, const Eigen::Ref<const MatrixX<S>>&,           \
-                                            const Eigen::Ref<const MatrixX<S>>&, const Eigen::Ref<const RowVectorX<S>>&, \
-                                            const Eigen::Ref<const RowVectorX<S>>&, double, double,                \
-                                            GaussianActor<S>::Workspace&, VectorX<S>*);                            \
-    template double ppoValueLoss<S>(const Mlp<S>&, const Eigen::Ref<const MatrixX<S>>&,                            \
-                                    const Eigen::Ref<const RowVectorX<S>>&, const Eigen::Ref<const RowVectorX<S>>&, \
-                                    std::optional<double>, Mlp<S>::Workspace&, VectorX<S>*);
+#define DFDRL_PPO_LOSSES(S)                                                                                  \
+    template PpoPolicyLoss ppoPolicyLoss<S>(                                                                 \
+        const GaussianActor<S>&, const Eigen::Ref<const MatrixX<S>>&, const Eigen::Ref<const MatrixX<S>>&,   \
+        const Eigen::Ref<const RowVectorX<S>>&, const Eigen::Ref<const RowVectorX<S>>&, double, double,      \
+        GaussianActor<S>::Workspace&, VectorX<S>*);                                                          \
+    template double ppoValueLoss<S>(                                                                         \
+        const Mlp<S>&, const Eigen::Ref<const MatrixX<S>>&, const Eigen::Ref<const RowVectorX<S>>&,          \
+        const Eigen::Ref<const RowVectorX<S>>&, std::optional<double>, Mlp<S>::Workspace&, VectorX<S>*);
 DFDRL_PPO_LOSSES(float)
 DFDRL_PPO_LOSSES(double)
 #undef DFDRL_PPO_LOSSES
@@ -161,11 +167,12 @@ PpoAgent::PpoAgent(int stateSize, int actionSize, const PpoSettings& settings, s
 
 std::string PpoAgent::describe() const {
     const PpoSettings& s = settings_;
-    return fmt::format("actor {} value {}, lr {:g}/{:g}, gamma {:g}, lambda {:g}, clip {:g}, entropy {:g}, rollouts of "
-                       "{} steps, {} epochs of {} minibatches, gradient norm {}",
-                       fmt::join(s.actorHidden, "x"), fmt::join(s.valueHidden, "x"), s.actorLearningRate,
-                       s.valueLearningRate, s.gamma, s.lambda, s.clipRatio, s.entropyCoefficient, s.rolloutSteps,
-                       s.epochs, s.minibatches, s.maxGradNorm > 0 ? fmt::format("{:g}", s.maxGradNorm) : "unclipped");
+    return fmt::format(
+        "actor {} value {}, lr {:g}/{:g}, gamma {:g}, lambda {:g}, clip {:g}, entropy {:g}, rollouts of "
+        "{} steps, {} epochs of {} minibatches, gradient norm {}",
+        fmt::join(s.actorHidden, "x"), fmt::join(s.valueHidden, "x"), s.actorLearningRate,
+        s.valueLearningRate, s.gamma, s.lambda, s.clipRatio, s.entropyCoefficient, s.rolloutSteps, s.epochs,
+        s.minibatches, s.maxGradNorm > 0 ? fmt::format("{:g}", s.maxGradNorm) : "unclipped");
 }
 
 template <class R, class F> void PpoAgent::forEachArray(R& r, F&& f) {
@@ -194,8 +201,8 @@ void PpoAgent::setStreams(int n) {
         return;
     for (const Rollout& r : rollouts_)
         if (r.size > 0)
-            throw Error(fmt::format("PPO agent: {} streams asked for while the rollouts of {} are unfinished", n,
-                                    rollouts_.size()));
+            throw Error(fmt::format("PPO agent: {} streams asked for while the rollouts of {} are unfinished",
+                                    n, rollouts_.size()));
     rollouts_.assign(static_cast<std::size_t>(n), emptyRollout());
     pendingState_.assign(static_cast<std::size_t>(n), VectorX<Real>());
     pendingPreSquash_.assign(static_cast<std::size_t>(n), VectorX<Real>());
@@ -203,8 +210,8 @@ void PpoAgent::setStreams(int n) {
 
 void PpoAgent::setStateTransform(const StateTransform& t) {
     if (!t.identity() && (t.shift.size() != stateSize() || t.scale.size() != stateSize()))
-        throw Error(fmt::format("PPO agent: a state transform of size {} for states of size {}", t.shift.size(),
-                                stateSize()));
+        throw Error(fmt::format("PPO agent: a state transform of size {} for states of size {}",
+                                t.shift.size(), stateSize()));
     stateShift_ = t.shift.cast<Real>();
     stateScale_ = t.scale.cast<Real>();
 }
@@ -226,8 +233,8 @@ void PpoAgent::observe(const Experience& step, int stream) {
     if (pendingState_.at(i).size() == 0)
         throw Error(fmt::format("PPO agent: a step of stream {} without an action explored for it", stream));
     if (r.size == settings_.rolloutSteps)
-        throw Error(fmt::format("PPO agent: stream {} is full ({} steps) and has not been learnt from", stream,
-                                r.size));
+        throw Error(fmt::format("PPO agent: stream {} is full ({} steps) and has not been learnt from",
+                                stream, r.size));
     const int t = r.size++;
     r.states.col(t) = pendingState_[i];
     r.preSquash.col(t) = pendingPreSquash_[i];
@@ -294,7 +301,8 @@ std::vector<double> PpoAgent::update() {
         const std::vector<double> a = generalisedAdvantages(steps, s.gamma, s.lambda);
         for (int k = 0; k < t; ++k) {
             advantages[first + k] = static_cast<Real>(a[static_cast<std::size_t>(k)]);
-            returns[first + k] = static_cast<Real>(a[static_cast<std::size_t>(k)] + steps[static_cast<std::size_t>(k)].value);
+            returns[first + k] =
+                static_cast<Real>(a[static_cast<std::size_t>(k)] + steps[static_cast<std::size_t>(k)].value);
         }
     }
     const double mean = double(advantages.mean());
@@ -328,16 +336,17 @@ std::vector<double> PpoAgent::update() {
                 mbReturns[j] = returns[c];
                 mbOldValues[j] = oldValues[c];
             }
-            const PpoPolicyLoss policy = ppoPolicyLoss<Real>(actor_, mbStates, mbPreSquash, mbOldLogProb, mbAdvantages,
-                                                             s.clipRatio, s.entropyCoefficient, actorWs, &gradient);
+            const PpoPolicyLoss policy =
+                ppoPolicyLoss<Real>(actor_, mbStates, mbPreSquash, mbOldLogProb, mbAdvantages, s.clipRatio,
+                                    s.entropyCoefficient, actorWs, &gradient);
             const double actorNorm = clipNorm(gradient, s.maxGradNorm);
             actorOptimiser_.step(actor_.network().parameters(), gradient);
             const double valueLoss =
                 ppoValueLoss<Real>(value_, mbStates, mbReturns, mbOldValues, s.valueClip, valueWs, &gradient);
             const double valueNorm = clipNorm(gradient, s.maxGradNorm);
             valueOptimiser_.step(value_.parameters(), gradient);
-            const double values[] = {policy.loss, valueLoss, policy.entropy, policy.approxKl, policy.clipFraction,
-                                     actorNorm, valueNorm};
+            const double values[] = {policy.loss,         valueLoss, policy.entropy, policy.approxKl,
+                                     policy.clipFraction, actorNorm, valueNorm};
             for (std::size_t q = 0; q < sums.size(); ++q)
                 sums[q] += values[q];
             ++steps;
@@ -348,9 +357,10 @@ std::vector<double> PpoAgent::update() {
         v /= steps;
     for (std::size_t q = 0; q < sums.size(); ++q)
         if (!std::isfinite(sums[q]))
-            throw DivergenceError(fmt::format("PPO update after {} environment steps: {} = {}; the networks are no "
-                                              "longer finite (check rewards and states, or lower the learning rates)",
-                                              counters_.envSteps, diagnosticNames()[q], sums[q]));
+            throw DivergenceError(
+                fmt::format("PPO update after {} environment steps: {} = {}; the networks are no "
+                            "longer finite (check rewards and states, or lower the learning rates)",
+                            counters_.envSteps, diagnosticNames()[q], sums[q]));
     for (Rollout& r : rollouts_)
         r.size = 0;
     return sums;
@@ -397,9 +407,10 @@ void PpoAgent::read(BinaryReader& in) {
     const auto streams = in.read<std::int32_t>();
     const auto rolloutSteps = in.read<std::int32_t>();
     if (states != stateSize() || actions != actionSize() || rolloutSteps != settings_.rolloutSteps)
-        in.fail(fmt::format("written by an agent with state size {}, action size {} and rollouts of {} steps; this "
-                            "agent has state size {}, action size {} and rollouts of {} steps",
-                            states, actions, rolloutSteps, stateSize(), actionSize(), settings_.rolloutSteps));
+        in.fail(fmt::format(
+            "written by an agent with state size {}, action size {} and rollouts of {} steps; this "
+            "agent has state size {}, action size {} and rollouts of {} steps",
+            states, actions, rolloutSteps, stateSize(), actionSize(), settings_.rolloutSteps));
     if (streams < 1 || streams > 1 << 16)
         in.fail(fmt::format("{} streams", streams));
     in.leaveSection();

@@ -40,15 +40,17 @@ SacAgent::SacAgent(int stateSize, int actionSize, const SacSettings& settings, s
       actorOptimiser_(networks_.actor().network().nParameters(), {settings.actorLearningRate}),
       alphaOptimiser_(1, {settings.alphaLearningRate}),
       logAlpha_(VectorX<Real>::Constant(1, static_cast<Real>(std::log(settings.alpha)))),
-      buffer_(stateSize, actionSize, settings.bufferSize), collectors_(1, NStepCollector(settings.nStep, settings.gamma)) {}
+      buffer_(stateSize, actionSize, settings.bufferSize),
+      collectors_(1, NStepCollector(settings.nStep, settings.gamma)) {}
 
 std::string SacAgent::describe() const {
     const SacSettings& s = settings_;
-    return fmt::format("actor {} critic {}, lr {:g}/{:g}, gamma {:g}, alpha {}{:g}, batch {}, buffer {}, warm-up {} "
-                       "steps",
-                       fmt::join(s.actorHidden, "x"), fmt::join(s.criticHidden, "x"), s.actorLearningRate,
-                       s.criticLearningRate, s.gamma, s.autoAlpha ? "auto from " : "", s.alpha, s.batchSize,
-                       s.bufferSize, s.warmupSteps);
+    return fmt::format(
+        "actor {} critic {}, lr {:g}/{:g}, gamma {:g}, alpha {}{:g}, batch {}, buffer {}, warm-up {} "
+        "steps",
+        fmt::join(s.actorHidden, "x"), fmt::join(s.criticHidden, "x"), s.actorLearningRate,
+        s.criticLearningRate, s.gamma, s.autoAlpha ? "auto from " : "", s.alpha, s.batchSize, s.bufferSize,
+        s.warmupSteps);
 }
 
 void SacAgent::setStreams(int n) {
@@ -56,9 +58,9 @@ void SacAgent::setStreams(int n) {
 }
 
 void SacAgent::observe(const Experience& step, int stream) {
-    for (const Transition& t : collectors_.at(static_cast<std::size_t>(stream))
-                                   .push(step.state, step.action, step.reward, step.nextState, step.terminated,
-                                         step.truncated))
+    for (const Transition& t :
+         collectors_.at(static_cast<std::size_t>(stream))
+             .push(step.state, step.action, step.reward, step.nextState, step.terminated, step.truncated))
         buffer_.add(t);
 }
 

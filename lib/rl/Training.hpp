@@ -17,8 +17,8 @@
 #include <map>
 #include <vector>
 
-#include "rl/Environment.hpp"
 #include "rl/Agent.hpp"
+#include "rl/Environment.hpp"
 #include "rl/StateLifter.hpp"
 
 namespace dfdrl::rl {
@@ -53,10 +53,10 @@ struct EpisodeSummary {
 using EpisodeCallback = std::function<void(const EpisodeSummary&)>;
 
 /// Runs rounds of N = envs.size() side-by-side episodes while the agent's totals are below both limits
-/// (a round that starts below them runs to its end); episodes are never cut, so a checkpoint taken between two
-/// calls resumes exactly.  Episode e (in the agent's count) resets its environment with deriveSeed(seed, e).
-/// The environments must have episodes of equal length (they are stepped in lockstep).  Sets the lifter's
-/// and the agent's streams to N.  `onEpisode` is called in episode order after each round.
+/// (a round that starts below them runs to its end); episodes are never cut, so a checkpoint taken between
+/// two calls resumes exactly.  Episode e (in the agent's count) resets its environment with
+/// deriveSeed(seed, e).  The environments must have episodes of equal length (they are stepped in lockstep).
+/// Sets the lifter's and the agent's streams to N.  `onEpisode` is called in episode order after each round.
 void train(Agent& agent, const std::vector<Environment*>& envs, StateLifter& lifter,
            const TrainSettings& settings, const EpisodeCallback& onEpisode = {});
 /// The same with one environment.

@@ -187,14 +187,15 @@ TEST(DrlApplications, ResumeWithOtherEnvironmentsOrSensorsIsRefused) {
     EXPECT_NE(r.output.find("theta 150"), std::string::npos) << r.output;
 }
 
-// PPO trains through the same dfTrain (with its own diagnostics), dfEval runs its policy, and its checkpoint does
-// not resume as SAC's.
+// PPO trains through the same dfTrain (with its own diagnostics), dfEval runs its policy, and its checkpoint
+// does not resume as SAC's.
 TEST(DrlApplications, PpoTrainsAndResumeWithAnotherAlgorithmIsRefused) {
     const fs::path dir = trainingCase("ppoThenSac", 2);
     const std::string sacAgent = std::regex_replace(smallAgent, std::regex("EPISODES"), "2");
     std::ofstream(dir / "constant/agentProperties")
-        << std::regex_replace(sacAgent, std::regex("sac:\n  actorHidden: \\[16, 16\\]\n  criticHidden: \\[16, 16\\]\n"
-                                                   "  batchSize: 16\n  warmupSteps: 10\n"),
+        << std::regex_replace(sacAgent,
+                              std::regex("sac:\n  actorHidden: \\[16, 16\\]\n  criticHidden: \\[16, 16\\]\n"
+                                         "  batchSize: 16\n  warmupSteps: 10\n"),
                               "algorithm: PPO\nppo:\n  actorHidden: [16, 16]\n  valueHidden: [16, 16]\n"
                               "  rolloutSteps: 4\n  minibatches: 2\n");
     RunResult r = app("dfTrain", dir);
@@ -211,8 +212,9 @@ TEST(DrlApplications, PpoTrainsAndResumeWithAnotherAlgorithmIsRefused) {
     std::ofstream(dir / "constant/agentProperties") << sacAgent;
     r = app("dfTrain", dir, "-resume");
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.output.find((dir / "training/checkpoint").string() + ": the checkpoint was written by a PPO agent, "
-                                                                     "but this training's algorithm is SAC"),
+    EXPECT_NE(r.output.find((dir / "training/checkpoint").string() +
+                            ": the checkpoint was written by a PPO agent, "
+                            "but this training's algorithm is SAC"),
               std::string::npos)
         << r.output;
 }

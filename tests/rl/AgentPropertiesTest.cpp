@@ -51,7 +51,8 @@ TEST(AgentProperties, BufferLargerThanTheMemoryIsRefusedBeforeAllocating) {
 
 TEST(AgentProperties, AnUnknownAlgorithmIsRefusedListingTheKnownOnes) {
     const std::string m = errorOf([] {
-        rl::AgentProperties::read(Dictionary::fromString("training:\n  seed: 1\nalgorithm: TD3\n", "constant/agentProperties"));
+        rl::AgentProperties::read(
+            Dictionary::fromString("training:\n  seed: 1\nalgorithm: TD3\n", "constant/agentProperties"));
     });
     EXPECT_NE(m.find("constant/agentProperties:3:algorithm"), std::string::npos) << m;
     for (const std::string& name : rl::agents().names())

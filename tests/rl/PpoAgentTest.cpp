@@ -1,5 +1,5 @@
-// The PPO agent: GAE against hand-computed values, the losses' gradients against central differences, the clip,
-// reproducibility, resuming, its settings, and one seeded learning run (no retries).
+// The PPO agent: GAE against hand-computed values, the losses' gradients against central differences, the
+// clip, reproducibility, resuming, its settings, and one seeded learning run (no retries).
 #include "rl/PpoAgent.hpp"
 
 #include <chrono>
@@ -26,12 +26,14 @@ namespace fs = std::filesystem;
 using test::centralDifferences;
 using test::gradientsAgree;
 
-// --- GAE -------------------------------------------------------------------------------------------------------
+// --- GAE
+// -------------------------------------------------------------------------------------------------------
 
 // gamma 0.9, lambda 0.5 (gamma lambda = 0.45), rewards 1 2 3, values 0.5 1.0 1.5.
 TEST(GeneralisedAdvantages, ATerminatedEpisodeDoesNotBootstrap) {
     // The episode terminates at the third step: its next value (99) must not count.
-    const std::vector<GaeStep> steps{{1, 0.5, 1.0, false, false}, {2, 1.0, 1.5, false, false}, {3, 1.5, 99, true, true}};
+    const std::vector<GaeStep> steps{
+        {1, 0.5, 1.0, false, false}, {2, 1.0, 1.5, false, false}, {3, 1.5, 99, true, true}};
     const std::vector<double> a = generalisedAdvantages(steps, 0.9, 0.5);
     // delta = 1 + 0.9 - 0.5 = 1.4, 2 + 1.35 - 1 = 2.35, 3 - 1.5 = 1.5
     EXPECT_DOUBLE_EQ(a[2], 1.5);
@@ -40,16 +42,18 @@ TEST(GeneralisedAdvantages, ATerminatedEpisodeDoesNotBootstrap) {
 }
 
 TEST(GeneralisedAdvantages, ATruncatedEpisodeBootstrapsAndTheNextEpisodeDoesNotReachBack) {
-    // A time limit after the second step (the value of its last state: 2), then a new episode's first step, cut by
-    // the end of the rollout (the value of the state it reached: 4).
-    const std::vector<GaeStep> steps{{1, 0.5, 1.0, false, false}, {2, 1.0, 2.0, false, true}, {3, 1.5, 4.0, false, false}};
+    // A time limit after the second step (the value of its last state: 2), then a new episode's first step,
+    // cut by the end of the rollout (the value of the state it reached: 4).
+    const std::vector<GaeStep> steps{
+        {1, 0.5, 1.0, false, false}, {2, 1.0, 2.0, false, true}, {3, 1.5, 4.0, false, false}};
     const std::vector<double> a = generalisedAdvantages(steps, 0.9, 0.5);
     EXPECT_DOUBLE_EQ(a[2], 3 + 0.9 * 4.0 - 1.5);
     EXPECT_DOUBLE_EQ(a[1], 2 + 0.9 * 2.0 - 1.0);
     EXPECT_DOUBLE_EQ(a[0], 1 + 0.9 * 1.0 - 0.5 + 0.45 * (2 + 0.9 * 2.0 - 1.0));
 }
 
-// --- losses ----------------------------------------------------------------------------------------------------
+// --- losses
+// ----------------------------------------------------------------------------------------------------
 
 struct LossProblem {
     GaussianActor<double> actor;
@@ -58,12 +62,16 @@ struct LossProblem {
     Eigen::RowVectorXd logProb, advantages;
 };
 
-// A small actor and value network, 8 samples with advantages of both signs, and old log-probabilities that are
-// the current ones shifted by `logRatio` (so that rho = exp(logRatio) before any step).
+// A small actor and value network, 8 samples with advantages of both signs, and old log-probabilities that
+// are the current ones shifted by `logRatio` (so that rho = exp(logRatio) before any step).
 LossProblem lossProblem(const Eigen::RowVectorXd& logRatio) {
     Rng rng(7);
-    LossProblem p{GaussianActor<double>(3, 2, {5, 4}, rng), Mlp<double>(3, {5}, 1, rng), Eigen::MatrixXd(3, 8),
-                  Eigen::MatrixXd(2, 8), Eigen::RowVectorXd(8), Eigen::RowVectorXd(8)};
+    LossProblem p{GaussianActor<double>(3, 2, {5, 4}, rng),
+                  Mlp<double>(3, {5}, 1, rng),
+                  Eigen::MatrixXd(3, 8),
+                  Eigen::MatrixXd(2, 8),
+                  Eigen::RowVectorXd(8),
+                  Eigen::RowVectorXd(8)};
     rng.fillNormal(p.states);
     rng.fillNormal(p.preSquash);
     rng.fillNormal(p.advantages);
@@ -82,8 +90,8 @@ TEST(PpoLosses, PolicyLossGradientMatchesCentralDifferencesInsideAndOutsideTheCl
     ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages, 0.2, 0.01, ws, &gradient);
     const Eigen::VectorXd numeric = centralDifferences(
         [&] {
-            return ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages, 0.2, 0.01, ws,
-                                         nullptr)
+            return ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages, 0.2, 0.01,
+                                         ws, nullptr)
                 .loss;
         },
         p.actor.network().parameters());
@@ -98,15 +106,15 @@ TEST(PpoLosses, PolicyGradientIsZeroWhereTheRatioLeftTheClipRangeInTheAdvantages
     for (Eigen::Index j = 0; j < 8; ++j)
         p.logProb[j] = ws.logProb()[j] - std::log(p.advantages[j] > 0 ? 1.5 : 0.6);
     Eigen::VectorXd gradient;
-    const PpoPolicyLoss loss =
-        ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages, 0.2, 0.0, ws, &gradient);
+    const PpoPolicyLoss loss = ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages,
+                                                     0.2, 0.0, ws, &gradient);
     EXPECT_EQ(gradient.cwiseAbs().maxCoeff(), 0.0);
     EXPECT_DOUBLE_EQ(loss.clipFraction, 1.0);
     // and the numerical gradient agrees that the loss is flat there
     const Eigen::VectorXd numeric = centralDifferences(
         [&] {
-            return ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages, 0.2, 0.0, ws,
-                                         nullptr)
+            return ppoPolicyLoss<double>(p.actor, p.states, p.preSquash, p.logProb, p.advantages, 0.2, 0.0,
+                                         ws, nullptr)
                 .loss;
         },
         p.actor.network().parameters());
@@ -131,7 +139,8 @@ TEST(PpoLosses, ValueLossGradientMatchesCentralDifferencesClippedOrNot) {
     }
 }
 
-// --- the agent -------------------------------------------------------------------------------------------------
+// --- the agent
+// -------------------------------------------------------------------------------------------------
 
 // Small networks and short rollouts, for the tests that are not about learning.
 PpoSettings small() {
@@ -166,7 +175,8 @@ const fs::path testDir = fs::path(DFDRL_BINARY_DIR) / "tests" / "rl" / "ppo";
 std::vector<double> returnsOf(Agent& agent, std::vector<Environment*> envs, StateLifter& lifter,
                               const TrainSettings& settings) {
     std::vector<double> returns;
-    train(agent, envs, lifter, settings, [&](const EpisodeSummary& e) { returns.push_back(e.episodeReturn); });
+    train(agent, envs, lifter, settings,
+          [&](const EpisodeSummary& e) { returns.push_back(e.episodeReturn); });
     return returns;
 }
 
@@ -181,8 +191,8 @@ TEST(PpoAgent, UpdatesOnceEveryStreamsRolloutIsFull) {
         if (e.updates > 0)
             updatedAt.push_back(e.episode);
     });
-    // 800 steps per stream: updates after the 300th and the 600th, in the second and third rounds, at the step of
-    // the last stream (environment 1: episodes 3 and 5); epochs x minibatches gradient steps each
+    // 800 steps per stream: updates after the 300th and the 600th, in the second and third rounds, at the
+    // step of the last stream (environment 1: episodes 3 and 5); epochs x minibatches gradient steps each
     EXPECT_EQ(agent.counters().envSteps, 1600);
     EXPECT_EQ(agent.counters().updates, 2 * s.epochs * s.minibatches);
     EXPECT_EQ(agent.rolloutSize(0), 200);
@@ -210,7 +220,8 @@ TEST(PpoAgent, ResumedTrainingIsBitIdenticalToAnUninterruptedOne) {
     Pendulum env;
     PpoAgent straight(8, 1, small(), 5);
     StateLifter straightLifter = pendulumLifter();
-    const std::vector<double> all = returnsOf(straight, {&env}, straightLifter, {.maxEnvSteps = 1400, .seed = 77});
+    const std::vector<double> all =
+        returnsOf(straight, {&env}, straightLifter, {.maxEnvSteps = 1400, .seed = 77});
 
     // 600 steps: two updates and 88 steps into the third rollout, which the checkpoint must carry.
     PpoAgent first(8, 1, small(), 5);
@@ -222,10 +233,12 @@ TEST(PpoAgent, ResumedTrainingIsBitIdenticalToAnUninterruptedOne) {
     PpoAgent resumed(8, 1, small(), 999); // another seed: everything must come from the file
     StateLifter resumedLifter = pendulumLifter();
     readCheckpoint(testDir / "half.ckpt", resumed, resumedLifter);
-    const std::vector<double> rest = returnsOf(resumed, {&env}, resumedLifter, {.maxEnvSteps = 1400, .seed = 77});
+    const std::vector<double> rest =
+        returnsOf(resumed, {&env}, resumedLifter, {.maxEnvSteps = 1400, .seed = 77});
     joined.insert(joined.end(), rest.begin(), rest.end());
     EXPECT_EQ(joined, all);
-    EXPECT_EQ(agentBytes(resumed, testDir / "resumed.agent"), agentBytes(straight, testDir / "straight.agent"));
+    EXPECT_EQ(agentBytes(resumed, testDir / "resumed.agent"),
+              agentBytes(straight, testDir / "straight.agent"));
 }
 
 TEST(PpoAgent, ACheckpointOfAnotherAlgorithmIsRefusedNamingTheFileAndBoth) {
@@ -251,11 +264,13 @@ TEST(PpoAgent, ItsPolicyIsAGaussianActorThatPolicyFilesHold) {
     writePolicy(testDir / "policy", agent.actor(), lifter);
     const Policy policy = readPolicy(testDir / "policy");
     const Eigen::VectorXd state = Eigen::VectorXd::LinSpaced(8, -1, 1);
-    EXPECT_EQ(policy.actor.deterministic(state.cast<Real>()), agent.actor().deterministic(state.cast<Real>()));
+    EXPECT_EQ(policy.actor.deterministic(state.cast<Real>()),
+              agent.actor().deterministic(state.cast<Real>()));
     EXPECT_EQ(agent.act(state), agent.actor().deterministic(state.cast<Real>()).cast<double>());
 }
 
-// --- settings --------------------------------------------------------------------------------------------------
+// --- settings
+// --------------------------------------------------------------------------------------------------
 
 std::string errorReading(const std::string& text) {
     return dfdrl::test::errorOf(
@@ -302,14 +317,16 @@ TEST(PpoSettings, AnotherAlgorithmsBlockIsRefused) {
     EXPECT_NE(m.find("the algorithm is SAC"), std::string::npos) << m;
 }
 
-// --- learning --------------------------------------------------------------------------------------------------
+// --- learning
+// --------------------------------------------------------------------------------------------------
 
 struct LearningRun {
     double meanReturn;
     double seconds;
 };
 
-LearningRun learn(Environment& env, StateLifter lifter, const PpoSettings& settings, long steps, std::uint64_t seed) {
+LearningRun learn(Environment& env, StateLifter lifter, const PpoSettings& settings, long steps,
+                  std::uint64_t seed) {
     PpoAgent agent(lifter.stateSize(), 1, settings, seed);
     const auto t0 = std::chrono::steady_clock::now();
     train(agent, env, lifter, {.maxEnvSteps = steps, .seed = seed});
@@ -318,14 +335,15 @@ LearningRun learn(Environment& env, StateLifter lifter, const PpoSettings& setti
     return {std::accumulate(returns.begin(), returns.end(), 0.0) / double(returns.size()), seconds};
 }
 
-// Pendulum-v1 on the default settings (PpoSettings{}: the PPO paper's MuJoCo settings) and the vanilla state with
-// its default (running) standardisation, 400 000 steps (2 000 episodes, about 5 s on one loaded core).  Measured
-// for training seeds 1-3 (100 evaluation episodes): -150, -145, -145 at 400 000 steps; -166, -403, -146 at
-// 200 000; -234, -614, -265 at 100 000, hence 400 000.  SAC's test reaches -250 in 10 000 steps: PPO is on-policy
-// and needs far more samples, but each costs little.  A random policy scores about -1 200.
+// Pendulum-v1 on the default settings (PpoSettings{}: the PPO paper's MuJoCo settings) and the vanilla state
+// with its default (running) standardisation, 400 000 steps (2 000 episodes, about 5 s on one loaded core).
+// Measured for training seeds 1-3 (100 evaluation episodes): -150, -145, -145 at 400 000 steps; -166, -403,
+// -146 at 200 000; -234, -614, -265 at 100 000, hence 400 000.  SAC's test reaches -250 in 10 000 steps: PPO
+// is on-policy and needs far more samples, but each costs little.  A random policy scores about -1 200.
 TEST(PpoLearning, PendulumSwingUpWithTheDefaultSettings) {
     Pendulum env;
-    const LearningRun run = learn(env, StateLifter(3, 1, StateLifterSettings::vanilla()), PpoSettings{}, 400000, 1);
+    const LearningRun run =
+        learn(env, StateLifter(3, 1, StateLifterSettings::vanilla()), PpoSettings{}, 400000, 1);
     RecordProperty("meanReturn", std::to_string(run.meanReturn));
     std::printf("PPO, Pendulum, default settings, 400000 steps: mean evaluation return %.1f in %.1f s\n",
                 run.meanReturn, run.seconds);

@@ -1,6 +1,6 @@
-// SAC reproduces, bit for bit, what it produced before the agents were put behind rl::Agent: the episode returns
-// of a short Pendulum training and the FNV-1a hash of the bytes SacAgent::write() gives at its end.  The
-// reference numbers (tests/data/rl/sacPendulumReference.txt) say which commit and command wrote them.
+// SAC reproduces, bit for bit, what it produced before the agents were put behind rl::Agent: the episode
+// returns of a short Pendulum training and the FNV-1a hash of the bytes SacAgent::write() gives at its end.
+// The reference numbers (tests/data/rl/sacPendulumReference.txt) say which commit and command wrote them.
 #include <cstdio>
 #include <fstream>
 
@@ -41,7 +41,9 @@ std::vector<std::string> referenceRun() {
     Pendulum first, second;
     std::vector<std::string> lines;
     train(agent, std::vector<Environment*>{&first, &second}, lifter, {.maxEnvSteps = 4000, .seed = 3},
-          [&](const EpisodeSummary& e) { lines.push_back(fmt::format("return {} {:.17g}", e.episode, e.episodeReturn)); });
+          [&](const EpisodeSummary& e) {
+              lines.push_back(fmt::format("return {} {:.17g}", e.episode, e.episodeReturn));
+          });
 
     const fs::path file = fs::path(DFDRL_BINARY_DIR) / "tests" / "rl" / "sacReference.agent";
     fs::create_directories(file.parent_path());
@@ -50,12 +52,13 @@ std::vector<std::string> referenceRun() {
     out.commit(file);
     std::ifstream in(file, std::ios::binary);
     const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    lines.push_back(fmt::format("agentBytes {} fnv1a64 {:016x}", bytes.size(), fnv1a64(bytes.data(), bytes.size())));
+    lines.push_back(
+        fmt::format("agentBytes {} fnv1a64 {:016x}", bytes.size(), fnv1a64(bytes.data(), bytes.size())));
     return lines;
 }
 
-// The numbers are those of one build: the compiler and the host's vector extensions (-march=native, DFDRL_NATIVE)
-// decide the kernels' instructions and fused multiply-adds, and so the last bits.
+// The numbers are those of one build: the compiler and the host's vector extensions (-march=native,
+// DFDRL_NATIVE) decide the kernels' instructions and fused multiply-adds, and so the last bits.
 std::string buildLine() {
     constexpr bool avx512 =
 #ifdef __AVX512F__
@@ -85,8 +88,8 @@ TEST(SacReference, ReproducesTheReturnsAndTheAgentBytesOfTheReferenceRun) {
     std::vector<std::string> expected = referenceLines();
     if (!expected.empty() && expected.front().rfind("build ", 0) == 0) {
         if (expected.front() != buildLine())
-            GTEST_SKIP() << "the reference was recorded by '" << expected.front() << "', this is '" << buildLine()
-                         << "': its last bits need not be this build's";
+            GTEST_SKIP() << "the reference was recorded by '" << expected.front() << "', this is '"
+                         << buildLine() << "': its last bits need not be this build's";
         expected.erase(expected.begin());
     }
     const std::vector<std::string> actual = referenceRun();
