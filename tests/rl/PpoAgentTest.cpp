@@ -26,8 +26,7 @@ namespace fs = std::filesystem;
 using test::centralDifferences;
 using test::gradientsAgree;
 
-// --- GAE
-// -------------------------------------------------------------------------------------------------------
+// --- GAE -------------------------------------------------------------------------------------------------
 
 // gamma 0.9, lambda 0.5 (gamma lambda = 0.45), rewards 1 2 3, values 0.5 1.0 1.5.
 TEST(GeneralisedAdvantages, ATerminatedEpisodeDoesNotBootstrap) {
@@ -52,8 +51,7 @@ TEST(GeneralisedAdvantages, ATruncatedEpisodeBootstrapsAndTheNextEpisodeDoesNotR
     EXPECT_DOUBLE_EQ(a[0], 1 + 0.9 * 1.0 - 0.5 + 0.45 * (2 + 0.9 * 2.0 - 1.0));
 }
 
-// --- losses
-// ----------------------------------------------------------------------------------------------------
+// --- losses ----------------------------------------------------------------------------------------------
 
 struct LossProblem {
     GaussianActor<double> actor;
@@ -139,8 +137,7 @@ TEST(PpoLosses, ValueLossGradientMatchesCentralDifferencesClippedOrNot) {
     }
 }
 
-// --- the agent
-// -------------------------------------------------------------------------------------------------
+// --- the agent -------------------------------------------------------------------------------------------
 
 // Small networks and short rollouts, for the tests that are not about learning.
 PpoSettings small() {
@@ -269,8 +266,7 @@ TEST(PpoAgent, ItsPolicyIsAGaussianActorThatPolicyFilesHold) {
     EXPECT_EQ(agent.act(state), agent.actor().deterministic(state.cast<Real>()).cast<double>());
 }
 
-// --- settings
-// --------------------------------------------------------------------------------------------------
+// --- settings --------------------------------------------------------------------------------------------
 
 std::string errorReading(const std::string& text) {
     return dfdrl::test::errorOf(
@@ -317,8 +313,7 @@ TEST(PpoSettings, AnotherAlgorithmsBlockIsRefused) {
     EXPECT_NE(m.find("the algorithm is SAC"), std::string::npos) << m;
 }
 
-// --- learning
-// --------------------------------------------------------------------------------------------------
+// --- learning --------------------------------------------------------------------------------------------
 
 struct LearningRun {
     double meanReturn;
