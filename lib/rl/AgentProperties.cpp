@@ -1,5 +1,6 @@
 #include "rl/AgentProperties.hpp"
 
+#include <cctype>
 #include <cstdint>
 #include <limits>
 
@@ -20,6 +21,12 @@ long maxBufferSize() {
     if (pages <= 0 || pageSize <= 0)
         return std::numeric_limits<long>::max();
     return pages / bytesPerTransition * pageSize;
+}
+
+std::string lowerCase(std::string s) {
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
 }
 
 StateLifterSettings readLifter(const Dictionary& d, std::string& type) {
@@ -77,6 +84,36 @@ SacSettings readSac(const Dictionary& d) {
     return s;
 }
 
+PpoSettings readPpo(const Dictionary& d) {
+    PpoSettings s = d.getChoiceOr("preset", "none", {"none", "rabault2019"}) == "rabault2019"
+                        ? PpoSettings::rabault2019()
+                        : PpoSettings{};
+    s.actorHidden = d.getOr<std::vector<int>>("actorHidden", s.actorHidden);
+    s.valueHidden = d.getOr<std::vector<int>>("valueHidden", s.valueHidden);
+    s.actorLearningRate = d.getInRangeOr("actorLearningRate", s.actorLearningRate, 1e-300, 1.0);
+    s.valueLearningRate = d.getInRangeOr("valueLearningRate", s.valueLearningRate, 1e-300, 1.0);
+    s.gamma = d.getInRangeOr("gamma", s.gamma, 0.0, 1.0);
+    s.lambda = d.getInRangeOr("lambda", s.lambda, 0.0, 1.0);
+    s.clipRatio = d.getInRangeOr("clipRatio", s.clipRatio, 1e-6, 0.999);
+    if (d.has("valueClip"))
+        s.valueClip = d.getInRange("valueClip", 1e-300, 1e300);
+    s.entropyCoefficient = d.getInRangeOr("entropyCoefficient", s.entropyCoefficient, 0.0, 1e300);
+    s.rolloutSteps = d.getAtLeastOr<int>("rolloutSteps", s.rolloutSteps, 1);
+    s.epochs = d.getAtLeastOr<int>("epochs", s.epochs, 1);
+    s.minibatches = d.getAtLeastOr<int>("minibatches", s.minibatches, 1);
+    if (s.minibatches > s.rolloutSteps)
+        throw d.error("minibatches",
+                      fmt::format("{} minibatches of a rollout of {} steps: some would be empty",
+                                  s.minibatches, s.rolloutSteps));
+    s.maxGradNorm = d.getInRangeOr("maxGradNorm", s.maxGradNorm, 0.0, 1e300);
+    try {
+        s.validate();
+    } catch (const InputError& e) {
+        throw InputError(d.location(), e.what());
+    }
+    return s;
+}
+
 TrainingPlan readTraining(const Dictionary& d) {
     TrainingPlan t;
     t.episodes = d.getAtLeastOr<long>("episodes", t.episodes, 1);
@@ -92,11 +129,21 @@ TrainingPlan readTraining(const Dictionary& d) {
 
 AgentProperties AgentProperties::read(const Dictionary& d) {
     AgentProperties p;
-    p.algorithm = d.getChoiceOr("algorithm", p.algorithm, {"SAC"});
+    p.algorithm = d.getChoiceOr("algorithm", p.algorithm, agents().names());
+    // Each algorithm's settings block has its name in lower case; another algorithm's block would be ignored.
+    for (const std::string& name : agents().names()) {
+        const std::string block = lowerCase(name);
+        if (name != p.algorithm && d.has(block))
+            throw d.error(block, fmt::format("settings of {}, but the algorithm is {}: remove them or set "
+                                             "'algorithm: {}'",
+                                             name, p.algorithm, name));
+    }
     if (const auto state = d.optionalSubDict("state"))
         p.lifter = readLifter(*state, p.stateType);
     if (const auto sac = d.optionalSubDict("sac"))
         p.sac = readSac(*sac);
+    if (const auto ppo = d.optionalSubDict("ppo"))
+        p.ppo = readPpo(*ppo);
     if (const auto training = d.optionalSubDict("training"))
         p.training = readTraining(*training);
     d.checkAllRead();
@@ -105,6 +152,24 @@ AgentProperties AgentProperties::read(const Dictionary& d) {
 
 AgentProperties AgentProperties::readFile(const std::filesystem::path& file) {
     return read(Dictionary::readFile(file));
+}
+
+const AgentRegistry& agents() {
+    static const AgentRegistry registry = [] {
+        AgentRegistry r("algorithm");
+        r.add("SAC", [](const AgentProperties& p, int stateSize, int actionSize) {
+            return std::make_unique<SacAgent>(stateSize, actionSize, p.sac, p.training.seed);
+        });
+        r.add("PPO", [](const AgentProperties& p, int stateSize, int actionSize) {
+            return std::make_unique<PpoAgent>(stateSize, actionSize, p.ppo, p.training.seed);
+        });
+        return r;
+    }();
+    return registry;
+}
+
+std::unique_ptr<Agent> makeAgent(const AgentProperties& p, int stateSize, int actionSize) {
+    return agents().create(p.algorithm, SourceLocation{.key = "algorithm"}, p, stateSize, actionSize);
 }
 
 } // namespace dfdrl::rl

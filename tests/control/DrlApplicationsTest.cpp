@@ -186,3 +186,35 @@ TEST(DrlApplications, ResumeWithOtherEnvironmentsOrSensorsIsRefused) {
         << r.output;
     EXPECT_NE(r.output.find("theta 150"), std::string::npos) << r.output;
 }
+
+// PPO trains through the same dfTrain (with its own diagnostics), dfEval runs its policy, and its checkpoint
+// does not resume as SAC's.
+TEST(DrlApplications, PpoTrainsAndResumeWithAnotherAlgorithmIsRefused) {
+    const fs::path dir = trainingCase("ppoThenSac", 2);
+    const std::string sacAgent = std::regex_replace(smallAgent, std::regex("EPISODES"), "2");
+    std::ofstream(dir / "constant/agentProperties")
+        << std::regex_replace(sacAgent,
+                              std::regex("sac:\n  actorHidden: \\[16, 16\\]\n  criticHidden: \\[16, 16\\]\n"
+                                         "  batchSize: 16\n  warmupSteps: 10\n"),
+                              "algorithm: PPO\nppo:\n  actorHidden: [16, 16]\n  valueHidden: [16, 16]\n"
+                              "  rolloutSteps: 4\n  minibatches: 2\n");
+    RunResult r = app("dfTrain", dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("agent       : PPO on the dynamicFeature state"), std::string::npos) << r.output;
+    std::ifstream diagnostics(dir / "training/diagnostics.dat");
+    const std::string text{std::istreambuf_iterator<char>(diagnostics), std::istreambuf_iterator<char>()};
+    EXPECT_NE(text.find("PPO diagnostics"), std::string::npos) << text;
+    EXPECT_NE(text.find("policyLoss\tvalueLoss"), std::string::npos) << text;
+    const RunResult eval = app("dfEval", dir, "-actions 2");
+    ASSERT_EQ(eval.status, 0) << eval.output;
+    EXPECT_NE(eval.output.find("drag reduction"), std::string::npos) << eval.output;
+
+    std::ofstream(dir / "constant/agentProperties") << sacAgent;
+    r = app("dfTrain", dir, "-resume");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find((dir / "training/checkpoint").string() +
+                            ": the checkpoint was written by a PPO agent, "
+                            "but this training's algorithm is SAC"),
+              std::string::npos)
+        << r.output;
+}
