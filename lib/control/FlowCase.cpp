@@ -94,6 +94,7 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd, const Dicti
     if (s.fluxInterpolation != "consistent" && projection.has("rhieChowScale"))
         throw projection.error("rhieChowScale", "scales the smoothing of `fluxInterpolation: consistent` only");
     s.rhieChowScale = projection.getInRangeOr("rhieChowScale", s.rhieChowScale, 1e-300, 1e300);
+    s.faceVelocity = projection.getChoiceOr("faceVelocity", s.faceVelocity, {"linear", "quadratic"});
     s.maxCourant = projection.getInRangeOr("maxCourant", s.maxCourant, 1e-300, 1e300);
     s.pRefCell = projection.getOr<int>("pRefCell", s.pRefCell);
     s.pRefValue = projection.getOr<double>("pRefValue", s.pRefValue);
@@ -236,10 +237,11 @@ std::vector<std::string> FlowCase::describe() const {
     lines.push_back(fmt::format("schemes     : div(phi,U) {}, grad {}", s.convection.name(),
                                 s.gradient == GradientScheme::leastSquares ? "leastSquares" : "Gauss linear"));
     lines.push_back(fmt::format("solvers     : {}", flow_->describeSolvers()));
-    lines.push_back(fmt::format("projection  : nNonOrthogonalCorrectors {}, fluxInterpolation {}{}, maxCourant {:g}",
+    lines.push_back(fmt::format("projection  : nNonOrthogonalCorrectors {}, fluxInterpolation {}{}, faceVelocity {}, "
+                                "maxCourant {:g}",
                                 s.nNonOrthogonalCorrectors, s.fluxInterpolation,
                                 s.fluxInterpolation == "consistent" ? fmt::format(" (rhieChowScale {:g})", s.rhieChowScale) : "",
-                                s.maxCourant));
+                                s.faceVelocity, s.maxCourant));
     std::vector<std::string> names;
     for (const auto& f : functions_)
         names.push_back(f->name());

@@ -29,6 +29,9 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     consistent_ = settings_.fluxInterpolation == "consistent";
     if (!(settings_.rhieChowScale > 0.0) || !std::isfinite(settings_.rhieChowScale))
         throw InputError(fmt::format("rhieChowScale must be positive and finite, not {}", settings_.rhieChowScale));
+    if (settings_.faceVelocity != "linear" && settings_.faceVelocity != "quadratic")
+        throw InputError(fmt::format("unknown faceVelocity '{}'; valid choices are: linear, quadratic",
+                                     settings_.faceVelocity));
     U_.checkConditions();
     p_.checkConditions();
     for (int d = 0; d < 3; ++d)
@@ -65,6 +68,12 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     gradientDp_ = std::make_unique<BoundaryConsistentGradient>(geo_, dp_, settings_.gradient);
     skewedVelocityBoundary_ = gradientU_->correctsAnyCell();
     keepVelocityGradient_ = !geo_.isOrthogonal() || skewedVelocityBoundary_;
+    if (settings_.faceVelocity == "quadratic") {
+        quadraticFit_ = std::make_unique<QuadraticFit>(geo_);
+        keepVelocityGradient_ = true; // the skewness part of q_f
+        faceMoment_ = faceSecondMoments(mesh);
+        fluxQuadrature_.setZero(mesh.nInternalFaces());
+    }
 
     const Label n = mesh.nCells(), nB = mesh.nFaces() - mesh.nInternalFaces();
     conv_.setZero(n, 3);
@@ -428,6 +437,36 @@ void IncompressibleFlow::predictVelocity() {
     }
 }
 
+void IncompressibleFlow::updateFluxQuadrature() {
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const auto& C = mesh_.cellCentres();
+    const auto& Xf = mesh_.faceCentres();
+    const auto& S = mesh_.faceAreas();
+    const auto& w = geo_.weights();
+    quadraticFit_->hessians(U_, hessianU_);
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+        const Label P = own[f], N = nei[f];
+        const double wf = w[f];
+        const Vector d = C[N] - C[P], skew = Xf[f] - (wf * C[P] + (1.0 - wf) * C[N]);
+        const SymmetricMatrix& J = faceMoment_[f];
+        double q = 0.0;
+        for (int k : components_) {
+            const SymmetricMatrix H = wf * hessianU_.block<1, 6>(P, 6 * k).transpose() +
+                                      (1.0 - wf) * hessianU_.block<1, 6>(N, 6 * k).transpose();
+            // H:J and dᵀHd with the off-diagonal entries (xy, xz, yz) counted twice
+            const double HJ = H[0] * J[0] + H[3] * J[3] + H[5] * J[5] + 2.0 * (H[1] * J[1] + H[2] * J[2] + H[4] * J[4]);
+            const double dHd = H[0] * d.x() * d.x() + H[3] * d.y() * d.y() + H[5] * d.z() * d.z() +
+                               2.0 * (H[1] * d.x() * d.y() + H[2] * d.x() * d.z() + H[4] * d.y() * d.z());
+            double gradSkew = 0.0;
+            for (int e = 0; e < 3; ++e)
+                gradSkew += (wf * gradU_(P, 3 * k + e) + (1.0 - wf) * gradU_(N, 3 * k + e)) * skew[e];
+            q += S[f][k] * (0.5 * HJ - 0.5 * wf * (1.0 - wf) * dHd + gradSkew);
+        }
+        fluxQuadrature_[f] = q;
+    }
+}
+
 void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
     ScopedTimer t(timers_["fluxes"]);
     const auto& own = mesh_.owner();
@@ -443,6 +482,10 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
     for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi)
         if (const BoundaryCondition* bc = U_.condition(pi))
             bc->evaluate(Ustar_, UstarB_.middleRows(bc->patch().start - nI, bc->size()), skewGradient);
+
+    if (quadraticFit_)
+        updateFluxQuadrature();
+    const double* quadrature = quadraticFit_ ? fluxQuadrature_.data() : nullptr;
 
     divStar_.setZero();
     // Rhie–Chow: the face flux of u* with the cell pressure gradient swapped for the compact face one,
@@ -480,7 +523,8 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
             c = memory * (tau2 - dt) * inv;
             D = tau2 * dt * inv;
         }
-        phiStar_[f] = v[0] = uS + c * (phi_[f] - uSOld) + D * (gS - pressureFaceGradient_[f]);
+        const double q = quadrature ? quadrature[f] : 0.0;
+        phiStar_[f] = v[0] = uS + q + c * (phi_[f] - uSOld - q) + D * (gS - pressureFaceGradient_[f]);
     });
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];

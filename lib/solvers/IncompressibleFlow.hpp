@@ -35,6 +35,15 @@
 // Either way φⁿ⁺¹ is divergence-free to round-off, and the cell correction R(G) matches it.
 // The pressure is half a step behind the velocity; what the outside reads at tⁿ⁺¹ (forces, probes,
 // sensors) is pressureAtVelocityTime() = pⁿ⁺½ + δp/2.
+// The face velocity whose flux is projected is ū_f, the linear interpolation of the cells ("linear", the
+// default).  Its one-point flux ū_f·S of a smooth field is O(h³) from the face integral ∫_f u·dS; opposite
+// faces cancel that on hexahedra, but a triangle's divergence keeps O(h), which the projection can only
+// push into the pressure (through the smoothing): on prisms the error then stalls (docs/validation.md).
+// "quadratic" adds the face's correction from a quadratic reconstruction of uⁿ (Hessians H of a
+// quadratic least-squares fit, finiteVolume/QuadraticFit.hpp; gradients ∇u, interpolated with w):
+//     q_f = S·[ ½ H:J_f − ½ w(1 − w) dᵀH d + ∇u·(x_f − x_w) ],  d = x_N − x_P,  x_w = w x_P + (1 − w) x_N,
+// J_f the face's second moment about its centre: interpolation error, skewness and the face average.
+// It enters ū*_f·S and ūⁿ_f·S alike (the memory is taken against the corrected flux), on internal faces.
 // The boundary values of U, p and δp are evaluated together with their cell gradients
 // (BoundaryConsistentGradient), so zero-gradient faces off their cells' normals (prisms) stay
 // second order.
@@ -47,6 +56,7 @@
 #include "finiteVolume/FluxReconstruction.hpp"
 #include "finiteVolume/FvGeometry.hpp"
 #include "finiteVolume/Gradient.hpp"
+#include "finiteVolume/QuadraticFit.hpp"
 #include "linalg/LinearSolver.hpp"
 
 namespace dfdrl {
@@ -59,6 +69,7 @@ struct IncompressibleFlowSettings {
     int nNonOrthogonalCorrectors = 0;  // extra pressure solves for the non-orthogonal correction
     std::string fluxInterpolation = "consistent"; // consistent | timeStepScaled (see above)
     double rhieChowScale = 1.0;        // consistent: the steady smoothing is rhieChowScale × τ RC
+    std::string faceVelocity = "linear"; // linear | quadratic (see above)
     LinearSolverSettings pressureSolver;
     LinearSolverSettings velocitySolver;
     double maxCourant = 5.0;           // a larger Courant number stops the run as diverged
@@ -215,6 +226,12 @@ private:
     // Gradients consistent with the boundary values (finiteVolume/Gradient.hpp), one per field.
     std::unique_ptr<BoundaryConsistentGradient> gradientU_, gradientP_, gradientDp_;
     FluxReconstruction reconstruction_;
+    std::unique_ptr<QuadraticFit> quadraticFit_; // faceVelocity: quadratic
+    std::vector<SymmetricMatrix> faceMoment_;    // J_f of the internal faces (quadratic)
+    Eigen::MatrixXd hessianU_;                   // H of uⁿ (quadratic)
+    Eigen::VectorXd fluxQuadrature_;             // q_f of uⁿ on the internal faces (quadratic)
+    /// q_f of the current U (faceVelocity: quadratic).
+    void updateFluxQuadrature();
     bool keepVelocityGradient_ = false; // gradU_ is kept current with U (non-orthogonal or skewed boundary)
     bool skewedVelocityBoundary_ = false; // some extrapolated face of U is off its owner's normal
 

@@ -320,6 +320,8 @@ TEST(CylinderFoamDRLInputErrors, NonsenseRangesAreRefusedNamingFileLineAndKey) {
         {"system/fvSolution", "fluxInterpolation: consistent",
          "fluxInterpolation: timeStepScaled\n  rhieChowScale: 0.5",
          "system/fvSolution:12:projection.rhieChowScale: scales the smoothing of `fluxInterpolation: consistent` only"},
+        {"system/fvSolution", "maxCourant: 5", "faceVelocity: cubic\n  maxCourant: 5",
+         "system/fvSolution:12:projection.faceVelocity: unknown value 'cubic'"},
         {"0/U", "Um              1.5;", "Um              nan;", "0/U:22:boundaryField.inlet.Um: expected a finite"},
     };
     for (const Edit& e : edits) {
