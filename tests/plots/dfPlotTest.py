@@ -118,6 +118,16 @@ class DfPlotTest(unittest.TestCase):
         self.assertPlots(r, os.path.join(case, "plots", "learning.png"), (1200, 1350))
         self.assertFalse(os.path.exists(os.path.join(case, "plots", "learningDiagnostics.png")))
 
+    def test_ppoDiagnosticsHaveTheirOwnPanels(self):
+        case = fixtures.trainingCase(self.dir)
+        fixtures.ppoDiagnostics(os.path.join(case, "training", "diagnostics.dat"), 60, 1)
+        r = self.run_dfPlot("learning", "-case", case)
+        self.assertPlots(r, os.path.join(case, "plots", "learningDiagnostics.png"), (1800, 1350))
+        d = loadDfPlot().readDiagnostics(os.path.join(case, "training", "learningCurve.dat"))
+        self.assertEqual(d["algorithm"], "PPO")
+        self.assertEqual(list(d["episode"][:3]), [4, 8, 12])
+        self.assertTrue(all(d["clipFraction"] < 0.1))
+
     def test_diagnosticsWithoutAColumnNamesFileAndHeaderLine(self):
         case = fixtures.trainingCase(self.dir)
         path = os.path.join(case, "training", "diagnostics.dat")

@@ -78,6 +78,20 @@ def diagnostics(path, episodes, seed):
     write(path, "\n".join(rows) + "\n")
 
 
+def ppoDiagnostics(path, episodes, seed):
+    """dfTrain's diagnostics.dat of a PPO training: its losses, entropy, KL, clip fraction and gradient norms."""
+    rng = np.random.default_rng(seed)
+    rows = ["# DF-DRL training (dfTrain): PPO diagnostics, one row per episode that updated the agent:",
+            "# episode\tenvironment\tenvSteps\tupdates\tpolicyLoss\tvalueLoss\tentropy\tapproxKl\t"
+            "clipFraction\tactorGradNorm\tvalueGradNorm"]
+    for e in range(4, episodes, 4):  # one update per rollout of four episodes
+        decay = math.exp(-e / (0.3 * episodes))
+        rows.append(f"{e}\t0\t{100 * (e + 1)}\t1\t{-0.01 * rng.uniform(0.5, 1.5):.6g}\t{decay + 0.05:.6g}\t"
+                    f"{1.4 * decay:.6g}\t{0.01 * rng.uniform(0.5, 1.5):.6g}\t{0.1 * rng.uniform():.6g}\t"
+                    f"{0.5 + decay:.6g}\t{2 * decay + 0.1:.6g}")
+    write(path, "\n".join(rows) + "\n")
+
+
 def coefficients(path, t0, t1, dt, controlled):
     """coefficient.dat of the forceCoeffs function object, with Q* of two jets."""
     t = t0 + dt * np.arange(int(round((t1 - t0) / dt)) + 1)

@@ -398,29 +398,52 @@ def readEvaluation(curvePath):
     return {n: t.column(n)[order] for n in ("episodes", "return", "Cd", "stdCl")}
 
 
-# The panels of the diagnostics figure: (title, y label, columns of diagnostics.dat, log scale).
-DIAGNOSTIC_PANELS = [
-    ("critic losses", r"$J_Q$", ["criticLoss1", "criticLoss2"], True),
-    ("actor loss", r"$J_\pi$", ["actorLoss"], False),
-    ("mean Q", r"mean $\min_i Q_i(s, \tilde a)$", ["meanQ"], False),
-    ("temperature", r"$\alpha$", ["alpha"], True),
-    ("entropy", r"$-$mean log $\pi$", ["entropy"], False),
-    ("gradient norms", r"$\|\nabla\|_2$", ["criticGradNorm1", "criticGradNorm2", "actorGradNorm"], True),
-]
+# The panels of the diagnostics figure, per algorithm (dfTrain's diagnostics.dat names it in its first
+# line, "…: SAC diagnostics"; docs/rl.md): (title, y label, columns, log scale).
+DIAGNOSTIC_PANELS = {
+    "SAC": [
+        ("critic losses", r"$J_Q$", ["criticLoss1", "criticLoss2"], True),
+        ("actor loss", r"$J_\pi$", ["actorLoss"], False),
+        ("mean Q", r"mean $\min_i Q_i(s, \tilde a)$", ["meanQ"], False),
+        ("temperature", r"$\alpha$", ["alpha"], True),
+        ("entropy", r"$-$mean log $\pi$", ["entropy"], False),
+        ("gradient norms", r"$\|\nabla\|_2$", ["criticGradNorm1", "criticGradNorm2", "actorGradNorm"], True),
+    ],
+    "PPO": [
+        ("policy loss", r"$-L^{CLIP}$", ["policyLoss"], False),
+        ("value loss", r"$(V - \hat R)^2$", ["valueLoss"], True),
+        ("entropy", r"$-$mean log $\pi$", ["entropy"], False),
+        ("approximate KL", r"KL$(\pi_{old} \| \pi)$", ["approxKl"], True),
+        ("clip fraction", "share of samples clipped", ["clipFraction"], False),
+        ("gradient norms", r"$\|\nabla\|_2$", ["actorGradNorm", "valueGradNorm"], True),
+    ],
+}
+
+
+def diagnosticsAlgorithm(path):
+    """The algorithm a diagnostics.dat belongs to, from its first line (SAC for files that do not say)."""
+    with open(path) as f:
+        first = f.readline()
+    m = re.search(r"\): (\w+) diagnostics", first)
+    return m.group(1) if m and m.group(1) in DIAGNOSTIC_PANELS else "SAC"
 
 
 def readDiagnostics(curvePath):
-    """dfTrain's diagnostics.dat beside a learningCurve.dat, or None if there is none (or no rows)."""
+    """dfTrain's diagnostics.dat beside a learningCurve.dat, or None if there is none (or no rows); its
+    columns by name, and "algorithm"."""
     path = os.path.join(os.path.dirname(curvePath), "diagnostics.dat")
     if not os.path.isfile(path):
         return None
+    algorithm = diagnosticsAlgorithm(path)
     t = Table(path)
-    names = ["episode"] + [c for _, _, columns, _ in DIAGNOSTIC_PANELS for c in columns]
+    names = ["episode"] + [c for _, _, columns, _ in DIAGNOSTIC_PANELS[algorithm] for c in columns]
     t.require(*names)
     if not len(t):
         return None
     order = np.argsort(t.column("episode"), kind="stable")
-    return {n: t.column(n)[order] for n in names}
+    d = {n: t.column(n)[order] for n in names}
+    d["algorithm"] = algorithm
+    return d
 
 
 def drawGroup(ax, x, curves, colour, style, label, band, faint=None, marker=None):
@@ -449,21 +472,23 @@ def commonLength(label, runs, key, what):
     return length
 
 
-def plotDiagnostics(groups, n, band, output, dpi, title):
-    """The SAC diagnostics of every group that has them, one panel per quantity (DIAGNOSTIC_PANELS)."""
+def plotDiagnostics(groups, algorithm, n, band, output, dpi, title):
+    """The diagnostics of every group that has them (all of one algorithm), one panel per quantity
+    (DIAGNOSTIC_PANELS)."""
+    panels = DIAGNOSTIC_PANELS[algorithm]
     fig = figure(12, 9)
     axes = fig.subplots(3, 2, sharex=True).ravel()
     for k, (label, runs) in enumerate(groups.items()):
         colour = GROUP_COLOURS[k % len(GROUP_COLOURS)]
         length = commonLength(label, runs, "episode", "diagnostics")
         episode = runs[0]["episode"][:length]
-        for (_, _, columns, _), ax in zip(DIAGNOSTIC_PANELS, axes):
+        for (_, _, columns, _), ax in zip(panels, axes):
             for c, column in enumerate(columns):
                 curves = np.array([movingAverage(r[column][:length], n) for r in runs])
                 name = label if len(columns) == 1 else f"{label}: {column}"
                 drawGroup(ax, episode, curves, colour, ["-", "--", ":"][c], name, band,
                           faint=runs[0][column][:length] if len(runs) == 1 else None)
-    for (panel, ylabel, columns, log), ax in zip(DIAGNOSTIC_PANELS, axes):
+    for (panel, ylabel, columns, log), ax in zip(panels, axes):
         ax.set_title(panel, fontsize=9, loc="left")
         ax.set_ylabel(ylabel)
         if log:
@@ -472,7 +497,7 @@ def plotDiagnostics(groups, n, band, output, dpi, title):
             ax.legend(loc="best", fontsize=7)
     for ax in axes[-2:]:
         ax.set_xlabel("episode")
-    fig.suptitle(title + "\nmeans over each episode's SAC updates" +
+    fig.suptitle(title + f"\nmeans over each episode's {algorithm} updates" +
                  (f", moving average over the last {n} episodes" if n > 1 else ""), fontsize=10)
     save(fig, output, dpi)
 
@@ -562,16 +587,18 @@ def plotLearning(args):
     fig.suptitle(f"Learning curves — {caseName(args.caseDir)}")
     output = args.output("learning")
     save(fig, output, args.dpi)
-    # The SAC diagnostics (dfTrain's diagnostics.dat) beside it: <output>Diagnostics.<ext>.
+    # The agents' diagnostics (dfTrain's diagnostics.dat) beside it: <output>Diagnostics.<ext>, and
+    # <output>Diagnostics<algorithm>.<ext> for each algorithm when the curves come from several.
     diagnostics = {}
     for label, path, _ in sources:
         d = readDiagnostics(path)
         if d is not None:
-            diagnostics.setdefault(label, []).append(d)
-    if diagnostics:
-        stem, ext = os.path.splitext(output)
-        plotDiagnostics(diagnostics, n, band, stem + "Diagnostics" + ext, args.dpi,
-                        f"SAC diagnostics — {caseName(args.caseDir)}")
+            diagnostics.setdefault(d["algorithm"], {}).setdefault(label, []).append(d)
+    stem, ext = os.path.splitext(output)
+    for algorithm, groups in diagnostics.items():
+        suffix = algorithm if len(diagnostics) > 1 else ""
+        plotDiagnostics(groups, algorithm, n, band, stem + "Diagnostics" + suffix + ext, args.dpi,
+                        f"{algorithm} diagnostics — {caseName(args.caseDir)}")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -1439,7 +1466,7 @@ COMMON = [("case", "DIR", "case folder (default: the current folder)"),
 
 PLOTS = {
     "learning": (plotLearning, "Learning curves: return, mean C_D and std C_L against the episode, with the "
-                 "deterministic evaluations; the SAC diagnostics into <output>Diagnostics.png.", [
+                 "deterministic evaluations; the agent's diagnostics (SAC or PPO) into <output>Diagnostics.png.", [
         ("curve", "[LABEL=]PATH", "a learningCurve.dat, a training case, or a probeSweep case / its sweep/ "
          "folder (all entries, grouped by name without -seed<k>); repeat it; runs of one LABEL are one "
          "curve with a band (default: the case's training/ or sweep/)"),
