@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "LearningRun.hpp"
+
 #include "../ErrorMessage.hpp"
 #include "GradientCheck.hpp"
 #include "io/Dictionary.hpp"
@@ -315,19 +317,12 @@ TEST(PpoSettings, AnotherAlgorithmsBlockIsRefused) {
 
 // --- learning --------------------------------------------------------------------------------------------
 
-struct LearningRun {
-    double meanReturn;
-    double seconds;
-};
+using test::LearningRun;
 
 LearningRun learn(Environment& env, StateLifter lifter, const PpoSettings& settings, long steps,
                   std::uint64_t seed) {
     PpoAgent agent(lifter.stateSize(), 1, settings, seed);
-    const auto t0 = std::chrono::steady_clock::now();
-    train(agent, env, lifter, {.maxEnvSteps = steps, .seed = seed});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const std::vector<double> returns = evaluate(agent.actor(), env, lifter, 100, 2024);
-    return {std::accumulate(returns.begin(), returns.end(), 0.0) / double(returns.size()), seconds};
+    return test::trainAndScore(agent, env, lifter, steps, seed);
 }
 
 // Pendulum-v1 on the default settings (PpoSettings{}: the PPO paper's MuJoCo settings) and the vanilla state

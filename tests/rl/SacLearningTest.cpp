@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "LearningRun.hpp"
+
 #include "rl/LinearQuadratic.hpp"
 #include "rl/Pendulum.hpp"
 #include "rl/SacAgent.hpp"
@@ -13,10 +15,7 @@
 namespace dfdrl::rl {
 namespace {
 
-struct LearningRun {
-    double meanReturn;
-    double seconds;
-};
+using test::LearningRun;
 
 // The settings of rl-baselines3-zoo's SAC on Pendulum-v1 (SB3 defaults with lr 1e-3): gamma 0.99, tau 0.005,
 // automatic alpha from 1 with target entropy -1, 100 random steps, one update per step; the observation is
@@ -57,14 +56,7 @@ private:
 LearningRun learn(Environment& env, StateLifter lifter, const SacSettings& settings, long steps,
                   std::uint64_t seed) {
     SacAgent agent(lifter.stateSize(), 1, settings, seed);
-    const auto t0 = std::chrono::steady_clock::now();
-    train(agent, env, lifter, {.maxEnvSteps = steps, .seed = seed});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_EQ(agent.counters().envSteps, steps);
-    // 100 evaluation episodes with the deterministic policy, from start states the training never saw.  With
-    // only 10 the mean moves by +-30 with the start states drawn (e.g. -95 or -153 for the same policy).
-    const std::vector<double> returns = evaluate(agent.actor(), env, lifter, 100, 2024);
-    return {std::accumulate(returns.begin(), returns.end(), 0.0) / double(returns.size()), seconds};
+    return test::trainAndScore(agent, env, lifter, steps, seed);
 }
 
 LearningRun learnPendulum(const SacSettings& settings, long steps, std::uint64_t seed) {
