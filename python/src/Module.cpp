@@ -141,7 +141,8 @@ py::tuple stepTuple(const std::vector<rl::StepResult>& results, int observationS
         truncated[i] = results[i].truncated;
         infos.append(toDict(results[i].info));
     }
-    return py::make_tuple(obs, reward, terminated, truncated, infos);
+    // Moved, the two arrays become NumPy's without a copy (pybind11 hands them over with a capsule).
+    return py::make_tuple(std::move(obs), std::move(reward), terminated, truncated, infos);
 }
 
 /// A policy file run as dfEval runs it: its lifter, with the statistics it was trained with (frozen),

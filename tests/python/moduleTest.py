@@ -98,6 +98,7 @@ class ModuleTest(unittest.TestCase):
         for actions in ([[0.4], [-0.6]], [[1.0], [0.1]]):
             obs, rewards, terminated, truncated, infos = vec.step(np.array(actions))
             self.assertEqual((rewards.shape, terminated.shape, len(infos)), ((2,), (2,), 2))
+            self.assertFalse(obs.flags.owndata)  # the C++ array itself, handed over without a copy
             for i, env in enumerate(singles):
                 o, r, _, _, info = env.step(actions[i])
                 np.testing.assert_array_equal(o, obs[i])
