@@ -43,7 +43,8 @@ dfdrl_module(fields DEPENDS core io mesh)
 dfdrl_module(finiteVolume DEPENDS core io mesh linalg fields)
 dfdrl_module(solvers DEPENDS core io mesh linalg fields finiteVolume)
 dfdrl_module(postProcessing DEPENDS core io mesh fields finiteVolume)
-dfdrl_module(control DEPENDS core io mesh linalg fields finiteVolume solvers postProcessing rl)
+dfdrl_module(run DEPENDS core io mesh linalg fields finiteVolume solvers postProcessing)
+dfdrl_module(control DEPENDS core io mesh linalg fields finiteVolume solvers postProcessing run rl)
 dfdrl_module(rl DEPENDS core io)
 
 # Linking an OBJECT library directly puts its objects into `dfdrl` (not into its users).

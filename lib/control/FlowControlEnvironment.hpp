@@ -29,7 +29,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "control/FlowCase.hpp"
+#include "run/FlowCase.hpp"
 #include "control/JetActuator.hpp"
 #include "control/Reward.hpp"
 #include "postProcessing/SensorLayout.hpp"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "control/ControlLaw.hpp"
-#include "control/FlowCase.hpp"
+#include "run/FlowCase.hpp"
 #include "control/JetActuator.hpp"
 
 namespace dfdrl {

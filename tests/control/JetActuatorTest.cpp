@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "PlantCase.hpp"
-#include "control/FlowCase.hpp"
+#include "run/FlowCase.hpp"
 #include "control/JetActuator.hpp"
 #include "control/JetControl.hpp"
 #include "mesh/Azimuth.hpp"

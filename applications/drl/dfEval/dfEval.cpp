@@ -8,7 +8,7 @@
 // every writeInterval), then writes postProcessing/forceCoeffs/summary.dat and spectrum/psd.dat
 // there and prints mean C_D, the drag reduction against the stored uncontrolled run, std C_L,
 // C_L rms and St, next to the same figures of the uncontrolled flow.
-#include "control/FlowCase.hpp"
+#include "run/FlowCase.hpp"
 #include "control/JetControl.hpp"
 #include "control/PolicyEvaluation.hpp"
 #include "control/Reward.hpp"

@@ -7,7 +7,7 @@
 // constant/controlProperties names a controller, it sets the jets before every step.
 #include <cstdio>
 
-#include "control/FlowCase.hpp"
+#include "run/FlowCase.hpp"
 #include "control/JetControl.hpp"
 #include "core/Log.hpp"
 #include "postProcessing/ForceStatistics.hpp"

@@ -1,4 +1,4 @@
-#include "control/FlowCase.hpp"
+#include "run/FlowCase.hpp"
 
 #include <cmath>
 #include <utility>
