@@ -146,3 +146,29 @@ TEST(Re100QuickTutorial, AllrunWithoutApplicationsSaysWhereToFindThemInOneLine) 
     if (!HasFailure())
         fs::remove_all(dir);
 }
+
+// The higher-Re tutorials' time steps hold with the jets blowing (docs/validation.md, "With the jets the time step
+// must be smaller"): from the developed flow at t = 10 on gridII, one round of the tutorial's two flows with every
+// action random (warm-up), full amplitude included.  At Re 500 with the paper's 5e-4 this diverged at the lower jet
+// within a time unit.  About 3 minutes (Re 500) and 6 (Re 1000) on 2 cores: label validation.
+namespace {
+
+void expectRandomJetsRunAnEpisode(const std::string& name) {
+    const fs::path dir = copyOfTutorial(fs::path(DFDRL_SOURCE_DIR) / "tutorials/cylinder2D" / name);
+    substituteInFile(dir / "system/controlDict", "endTime: 20 ", "endTime: 10 ");
+    substituteInFile(dir / "constant/agentProperties", "warmupSteps: 1000", "warmupSteps: 100000");
+    substituteInFile(dir / "constant/agentProperties", "episodes: [0-9]+ ", "episodes: 2 ");
+    for (const char* app : {"cylinderMesh", "cylinderFoamDRL", "dfTrain"}) {
+        const RunResult r = run((binDir / app).string() + " -case " + dir.string());
+        ASSERT_EQ(r.status, 0) << app << "\n" << r.output;
+    }
+    EXPECT_EQ(dfdrl::readLearningCurve(dir / "training/learningCurve.dat").rows.size(), 2u);
+    if (!::testing::Test::HasFailure())
+        fs::remove_all(dir);
+}
+
+} // namespace
+
+TEST(ValidationRe500Tutorial, RandomJetsRunAnEpisodeAtItsTimeStep) { expectRandomJetsRunAnEpisode("Re500"); }
+TEST(ValidationRe1000Tutorial, RandomJetsRunAnEpisodeAtItsTimeStep) { expectRandomJetsRunAnEpisode("Re1000"); }
+
