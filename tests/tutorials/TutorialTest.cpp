@@ -150,7 +150,7 @@ TEST(Re100QuickTutorial, AllrunWithoutApplicationsSaysWhereToFindThemInOneLine) 
 // The higher-Re tutorials' time steps hold with the jets blowing (docs/validation.md, "With the jets the time step
 // must be smaller"): from the developed flow at t = 10 on gridII, one round of the tutorial's two flows with every
 // action random (warm-up), full amplitude included.  At Re 500 with the paper's 5e-4 this diverged at the lower jet
-// within a time unit.  About 3 minutes (Re 500) and 6 (Re 1000) on 2 cores: label validation.
+// within a time unit.  Measured 204 s (Re 500) and 304 s (Re 1000) on a loaded machine: label validation.
 namespace {
 
 void expectRandomJetsRunAnEpisode(const std::string& name) {
