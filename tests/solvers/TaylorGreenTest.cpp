@@ -174,6 +174,18 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
                 "hexahedra %.3e -> %.3e\n", t32, t64, d32, d64);
     EXPECT_LT(std::log2(t32 / t64), 1.2);
     EXPECT_GT(std::log2(d32 / d64), 1.7);
+    // With the face fluxes of a quadratic reconstruction the error falls at every refinement (the figures of
+    // docs/validation.md, 16² to 128²).
+    double previous = 0.0;
+    for (int n : {16, 32, 64, 128}) {
+        const PolyMesh mesh = box(n, true, 0.0);
+        const double e =
+            test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, 0, "linear", 1.0, "quadratic"), taylorGreen());
+        std::printf("prisms %d x %d, faceVelocity quadratic: max error %.3e\n", n, n, e);
+        if (previous > 0.0)
+            EXPECT_GT(previous / e, 1.7) << n;
+        previous = e;
+    }
 }
 
 // With the face fluxes of a quadratic reconstruction (projection.faceVelocity: quadratic) the prisms converge:
