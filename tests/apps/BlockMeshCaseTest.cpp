@@ -24,7 +24,8 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
     const fs::path source = fs::path(DFDRL_SOURCE_DIR);
     const fs::path caseDir = root / "cases/cylinder2D-blockMesh";
     fs::create_directories(caseDir);
-    for (const char* part : {"Allrun", "Allclean", "Allrun.pimpleFoam", "README.md", "system", "openfoam"})
+    for (const char* part :
+         {"Allrun", "Allclean", "Allrun.pimpleFoam", "README.md", "makeAnnulusDict.py", "system", "openfoam"})
         fs::copy(source / "cases/cylinder2D-blockMesh" / part, caseDir / part, fs::copy_options::recursive);
     fs::copy(source / "cases/blockMesh.sh", root / "cases/blockMesh.sh");
     fs::create_directory_symlink(source / "tutorials", root / "tutorials");
@@ -41,10 +42,24 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
     EXPECT_NE(readFile(runDir / "log.checkMesh").find("Mesh OK"), std::string::npos);
     EXPECT_FALSE(fs::exists(runDir / "log.cylinderFoamDRL")); // -meshOnly
 
-    // An unknown option prints the usage and fails.
+    // The second mesh: the O-grid split at a circle, the dictionary the one its script writes.
+    const RunResult annulus =
+        run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() + " -mesh annulus -meshOnly");
+    ASSERT_EQ(annulus.status, 0) << annulus.output;
+    const std::string checkMesh = readFile(caseDir / "run.annulus/log.checkMesh");
+    EXPECT_NE(checkMesh.find("cells:            17015"), std::string::npos) << checkMesh;
+    EXPECT_NE(checkMesh.find("Mesh OK"), std::string::npos) << checkMesh;
+    const RunResult written = run("cd " + caseDir.string() + " && python3 makeAnnulusDict.py");
+    ASSERT_EQ(written.status, 0) << written.output;
+    EXPECT_EQ(written.output, readFile(caseDir / "system/blockMeshDict.annulus"))
+        << "system/blockMeshDict.annulus is not what makeAnnulusDict.py writes";
+
+    // An unknown option or mesh prints the usage and fails.
     EXPECT_NE(run((caseDir / "Allrun").string() + " -nonsense").status, 0);
+    EXPECT_NE(run((caseDir / "Allrun").string() + " -mesh square -meshOnly").status, 0);
     ASSERT_EQ(run((caseDir / "Allclean").string()).status, 0);
     EXPECT_FALSE(fs::exists(runDir));
+    EXPECT_FALSE(fs::exists(caseDir / "run.annulus"));
     if (!HasFailure())
         fs::remove_all(root);
 }
