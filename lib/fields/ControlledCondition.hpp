@@ -1,6 +1,6 @@
 #pragma once
 // A boundary condition driven from outside the flow solver by a named scalar control signal
-// (e.g. the synthetic jets' amplitude, set by the flow-control environment every time step).
+// (the synthetic jets' amplitude, a rotating wall's ω: set by the actuators every time step).
 //
 // Design: the value lives in the condition itself, so every flow (every VolField) owns its own
 // controls and several solvers can run side by side in one process without sharing mutable
@@ -10,13 +10,21 @@
 //
 // A condition implements this interface next to BoundaryCondition (multiple inheritance), and
 // the owner reaches it with dynamic_cast, so the fields and finiteVolume modules need to know
-// nothing about who sets the value or why (no RL knowledge here).
+// nothing about who sets the value or why (no RL knowledge here), and the owner nothing about
+// the condition's type: what it reports beside the forces comes through report().
 #include <string>
 #include <vector>
 
 #include "fields/VolField.hpp"
 
 namespace dfdrl {
+
+/// A quantity a controlled condition reports beside the forces (a column of forceCoeffs'
+/// coefficient.dat, an entry of the RL environment's info), named for the columns.
+struct ControlReport {
+    std::string name; // e.g. "Qstar"
+    double value = 0.0;
+};
 
 class ControlledCondition {
 public:
@@ -27,6 +35,9 @@ public:
     /// Sets the control value; the condition's reference values follow immediately.
     virtual void setControl(double value) = 0;
     virtual double control() const = 0;
+    /// What the condition reports of its current control, given the forces' reference velocity and
+    /// length (forceCoeffs' magUInf and lRef): a jet its normalised flow rate Q*, a rotating wall ω.
+    virtual ControlReport report(double referenceVelocity, double referenceLength) const = 0;
 };
 
 /// The controlled conditions of `field` (patch order), optionally only those following `signal`.

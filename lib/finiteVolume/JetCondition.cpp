@@ -155,6 +155,10 @@ void JetCondition::setControl(double amplitude) {
     applyAmplitude();
 }
 
+ControlReport JetCondition::report(double meanVelocity, double diameter) const {
+    return {"Qstar", normalisedFlowRate(*this, meanVelocity, diameter)};
+}
+
 void JetCondition::applyAmplitude() {
     ref_ = (settings_.sign * settings_.amplitude) * unitVelocity_;
 }

@@ -83,6 +83,8 @@ public:
     const std::string& signalName() const override { return settings_.signal; }
     void setControl(double amplitude) override;
     double control() const override { return settings_.amplitude; }
+    /// {"Qstar", Q*}: the normalised flow rate of the current face velocities (below).
+    ControlReport report(double meanVelocity, double diameter) const override;
 
     const JetConditionSettings& settings() const { return settings_; }
     /// Arc centre θ₀ and width ω in paper azimuth [deg]; radius R [m]; depth d (z extent) [m].

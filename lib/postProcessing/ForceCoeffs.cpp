@@ -59,19 +59,22 @@ ForceCoefficients computeForceCoefficients(const FlowView& flow, const std::vect
 }
 
 namespace {
-std::vector<const JetCondition*> jetConditions(const VolField* U) {
-    std::vector<const JetCondition*> jets;
+
+/// The controlled conditions of U with their patch names, in patch order.
+std::vector<std::pair<std::string, const ControlledCondition*>> controlledPatches(const VolField* U) {
+    std::vector<std::pair<std::string, const ControlledCondition*>> controlled;
     if (U)
         for (Label p = 0; p < static_cast<Label>(U->mesh().patches().size()); ++p)
-            if (const auto* jet = dynamic_cast<const JetCondition*>(U->condition(p)))
-                jets.push_back(jet);
-    return jets;
+            if (const auto* c = dynamic_cast<const ControlledCondition*>(U->condition(p)))
+                controlled.emplace_back(U->mesh().patches()[p].name, c);
+    return controlled;
 }
 
-std::vector<std::string> columnNames(const std::vector<const JetCondition*>& jets) {
+std::vector<std::string> columnNames(const std::vector<std::pair<std::string, const ControlledCondition*>>& controlled,
+                                     const ForceCoeffsSettings& s) {
     std::vector<std::string> names{"Time", "Cd", "Cl", "Cd_p", "Cd_v", "Cl_p", "Cl_v"};
-    for (const JetCondition* jet : jets)
-        names.push_back("Qstar_" + jet->mesh().patches()[jet->patchIndex()].name);
+    for (const auto& [patch, c] : controlled)
+        names.push_back(c->report(s.magUInf, s.lRef).name + "_" + patch);
     return names;
 }
 
@@ -80,7 +83,7 @@ std::vector<std::string> columnNames(const std::vector<const JetCondition*>& jet
 ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& settings,
                          const FunctionObjectContext& ctx)
     : FunctionObject(name), settings_(settings), patchIds_(forcePatchIds(ctx.mesh, settings.patches, name)),
-      jets_(jetConditions(ctx.U)),
+      controlled_(controlledPatches(ctx.U)),
       file_(ctx.outputDir / "coefficient.dat",
             {"Force coefficients",
              fmt::format("patches : ({})", fmt::join(settings.patches, " ")),
@@ -88,14 +91,14 @@ ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& set
              fmt::format("liftDir : ({} {} {})", settings.liftDir.x(), settings.liftDir.y(), settings.liftDir.z()),
              fmt::format("magUInf : {}", settings.magUInf), fmt::format("lRef    : {}", settings.lRef),
              fmt::format("Aref    : {}", settings.Aref), fmt::format("rho     : {}", settings.rho), ""},
-            columnNames(jets_)) {}
+            columnNames(controlled_, settings)) {}
 
 void ForceCoeffs::execute(const FlowView& flow) {
     latest_ = computeForceCoefficients(flow, patchIds_, settings_);
     std::vector<double> row{latest_.Cd,         latest_.Cl,        latest_.CdPressure,
                             latest_.CdViscous,  latest_.ClPressure, latest_.ClViscous};
-    for (const JetCondition* jet : jets_)
-        row.push_back(normalisedFlowRate(*jet, settings_.magUInf, settings_.lRef));
+    for (const auto& [patch, c] : controlled_)
+        row.push_back(c->report(settings_.magUInf, settings_.lRef).value);
     file_.writeRow(flow.time, row);
 }
 

@@ -14,12 +14,13 @@
 //     dragDir: [1, 0, 0]
 //     liftDir: [0, 1, 0]
 // Output: postProcessing/forceCoeffs/<startTime>/coefficient.dat with the columns
-//     Time Cd Cl Cd_p Cd_v Cl_p Cl_v [Qstar_<patch> ...]
-// and, for every syntheticJet patch of U, its normalised flow rate Q* = Q / (U∞ lRef)
-// (paper §3.2) at the same time.
+//     Time Cd Cl Cd_p Cd_v Cl_p Cl_v [<quantity>_<patch> ...]
+// with, for every controlled patch of U (fields/ControlledCondition.hpp), in patch order, what it
+// reports at the same time: Qstar_jet1 for a syntheticJet patch jet1 (its normalised flow rate
+// Q* = Q / (U∞ lRef), paper §3.2), omega_cylinder for a rotatingWallVelocity patch cylinder.
 #include <optional>
 
-#include "finiteVolume/JetCondition.hpp"
+#include "fields/ControlledCondition.hpp"
 #include "postProcessing/FunctionObject.hpp"
 
 namespace dfdrl {
@@ -55,7 +56,7 @@ public:
 private:
     ForceCoeffsSettings settings_;
     std::vector<Label> patchIds_;
-    std::vector<const JetCondition*> jets_;
+    std::vector<std::pair<std::string, const ControlledCondition*>> controlled_; // patch name, condition
     DatFile file_;
     ForceCoefficients latest_;
 };
