@@ -1,6 +1,7 @@
 #include "finiteVolume/BoundaryConditions.hpp"
 
 #include "finiteVolume/JetCondition.hpp"
+#include "finiteVolume/RotatingWallCondition.hpp"
 #include "finiteVolume/StandardConditions.hpp"
 
 namespace dfdrl {
@@ -60,6 +61,8 @@ void registerStandardBoundaryConditions(BoundaryConditionRegistry& r) {
         });
     // Synthetic jets on the cylinder (finiteVolume/JetCondition.hpp); amplitude set via ControlledCondition.
     r.add("syntheticJet", readJetCondition);
+    // A wall rotating at a rate set the same way (finiteVolume/RotatingWallCondition.hpp); OpenFOAM's name.
+    r.add("rotatingWallVelocity", readRotatingWallCondition);
 }
 
 BoundaryConditionRegistry& boundaryConditions() {

@@ -9,6 +9,8 @@
 //   walls    { type noSlip; }
 //   cylinder { type fixedValue; value uniform (0 0 0); }
 //   jet1     { type syntheticJet; centre (0.2 0.2 0); sign 1; }   // finiteVolume/JetCondition.hpp
+//   cylinder { type rotatingWallVelocity; origin (0.2 0.2 0); axis (0 0 1); omega 0; }
+//                                                   // finiteVolume/RotatingWallCondition.hpp
 #include <memory>
 
 #include "core/Registry.hpp"
@@ -23,7 +25,8 @@ using BoundaryConditionRegistry =
 /// The registry, with the standard conditions registered on first use.
 BoundaryConditionRegistry& boundaryConditions();
 
-/// fixedValue, uniformFixedValue, zeroGradient, noSlip, parabolicInlet, symmetry, symmetryPlane.
+/// fixedValue, uniformFixedValue, zeroGradient, noSlip, parabolicInlet, symmetry, symmetryPlane,
+/// syntheticJet, rotatingWallVelocity.
 void registerStandardBoundaryConditions(BoundaryConditionRegistry& registry);
 
 } // namespace dfdrl
