@@ -1,9 +1,9 @@
 #pragma once
-// What sets the jets' action in a run of cylinderFoamDRL, chosen by name in the `controller`
+// What sets the actuators' action in a run of cylinderFoamDRL, chosen by name in the `controller`
 // entry of constant/controlProperties:
 //
 //   controller:
-//     type: none          # uncontrolled: the jets keep the amplitude of their 0/U entries
+//     type: none          # uncontrolled: the actuators keep the values of their 0/U entries
 //
 //     type: constant      # a = amplitude for the whole run
 //     amplitude: 0.5
@@ -17,12 +17,22 @@
 //     type: policy        # a trained agent (dfTrain): its deterministic action tanh(μ(S)) on
 //     file: training/policy   # the state lifted from the sensors of constant/sensorProperties
 //
+// The action has a component per actuator (control/Actuators.hpp).  Each number of `constant` and
+// `sinusoid` is either one value for every component or a list of one per component:
+//
+//     type: sinusoid      # the jets at 3 Hz, the rotating cylinder at 1.5 Hz a quarter period later
+//     amplitude: [1.0, 10]
+//     frequency: [3.0, 1.5]
+//     phase: [0, 90]
+//
 // A law is asked for an action at the start of every action period (actionInterval) and the
-// action is held for that period, smoothed at every step by the JetActuator — the path an
-// agent's actions take, so open-loop runs and trainings actuate the flow the same way.
+// action is held for that period, smoothed at every step by the actuators — the path an agent's
+// actions take, so open-loop runs and trainings actuate the flow the same way.
 #include <filesystem>
 #include <memory>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "core/Registry.hpp"
 #include "io/Dictionary.hpp"
@@ -33,8 +43,9 @@ namespace dfdrl {
 class ControlLaw {
 public:
     virtual ~ControlLaw() = default;
-    /// The action for the period starting now; a law that observes the flow reads it from `flow`.
-    virtual double action(const FlowView& flow) = 0;
+    /// The action for the period starting now, one component per actuator in its units; a law that
+    /// observes the flow reads it from `flow`.
+    virtual Eigen::VectorXd action(const FlowView& flow) = 0;
     /// One line for the banner.
     virtual std::string describe() const = 0;
 };
@@ -43,7 +54,7 @@ public:
 struct ControlLawContext {
     std::filesystem::path caseDir;
     const PolyMesh& mesh;
-    double maxAmplitude; // physical action = maxAmplitude · agent action
+    Eigen::VectorXd actionScale; // physical action = actionScale .* agent action; its size is the action's
 };
 
 using ControlLawRegistry = Registry<ControlLaw, const Dictionary&, const ControlLawContext&>;

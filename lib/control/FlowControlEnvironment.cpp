@@ -23,10 +23,7 @@ std::pair<EnvironmentSettings, ActuationSettings> readEnvironmentProperties(cons
         s.first = EnvironmentSettings::read(*env);
     else
         s.first.baselineWindowLocation = d.location();
-    if (const auto act = d.optionalSubDict("actuation"))
-        s.second = ActuationSettings::read(*act);
-    else
-        s.second.signalLocation = s.second.intervalLocation = d.location();
+    s.second = ActuationSettings::read(d);
     d.checkAllRead();
     return s;
 }
@@ -48,7 +45,7 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
 FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& caseDir, const EnvironmentSettings& settings,
                                                const ActuationSettings& actuation)
     : settings_(settings), actuation_(actuation), case_(caseDir, environmentOptions(caseDir, settings)),
-      actuator_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.flow().deltaT())),
+      actuators_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.flow().deltaT())),
       sensors_(case_.mesh(), SensorLayout::readFile(case_.caseDir().constant("sensorProperties"))) {
     if (!case_.forceSettings())
         throw InputError(fmt::format("{}: the environment needs a forceCoeffs function (its reward is the drag)",
@@ -57,7 +54,7 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
     forceSettings_ = forceSettings;
     forcePatches_ = forcePatchIds(case_.mesh(), forceSettings_.patches, forceName);
     initial_ = case_.flow().saveState();
-    initialAmplitude_ = actuator_.amplitude();
+    initialAmplitudes_ = actuators_.amplitudes();
     reward_.liftWeight = settings_.liftWeight;
     const ForceHistory history = ForceHistory::readFunctionObject(case_.caseDir().root(), forceName);
     // A window reaching before the stored run's start would take in its start-up transient unnoticed.
@@ -71,9 +68,7 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
     reward_.baselineCd = dfdrl::baselineDrag(history, windowStart, initial_.time);
 }
 
-Eigen::VectorXd FlowControlEnvironment::actionScale() const {
-    return Eigen::VectorXd::Constant(1, actuator_.settings().maxAmplitude);
-}
+Eigen::VectorXd FlowControlEnvironment::actionScale() const { return actuation_.maxAmplitudes(); }
 
 ForceCoefficients FlowControlEnvironment::forces() const {
     return computeForceCoefficients(case_.view(), forcePatches_, forceSettings_);
@@ -85,18 +80,18 @@ Eigen::VectorXd FlowControlEnvironment::observe() const {
 
 Eigen::VectorXd FlowControlEnvironment::resetEpisode(std::optional<std::uint64_t>) {
     // The plant is deterministic: the seed has nothing to draw.
-    actuator_.reset(initialAmplitude_);
+    actuators_.reset(initialAmplitudes_);
     case_.flow().restoreState(initial_);
     actions_ = 0;
     return observe();
 }
 
 rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& action) {
-    actuator_.setAction(action[0]);
+    actuators_.setAction(action);
     cd_.clear();
     cl_.clear();
     for (int k = 0; k < stepsPerAction_; ++k) {
-        actuator_.advance();
+        actuators_.advance();
         case_.flow().advance();
         const ForceCoefficients c = forces();
         cd_.push_back(c.Cd);
@@ -115,24 +110,21 @@ rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& actio
         cl2 += cl_[i] * cl_[i] / n;
         clAbs += std::abs(cl_[i]) / n;
     }
-    r.info = {{"Cd", cd},
-              {"Cl", cl},
-              {"ClSquared", cl2},
-              {"ClAbs", clAbs},
-              {"Qstar", actuator_.normalisedFlowRate(forceSettings_.magUInf, forceSettings_.lRef)},
-              {"amplitude", actuator_.amplitude()},
-              {"time", case_.flow().time()}};
+    r.info = {{"Cd", cd}, {"Cl", cl}, {"ClSquared", cl2}, {"ClAbs", clAbs}, {"time", case_.flow().time()}};
+    actuators_.addInfo(r.info, forceSettings_.magUInf, forceSettings_.lRef);
     return r;
 }
 
 std::vector<std::string> FlowControlEnvironment::describe() const {
-    return {fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
+    std::vector<std::string> lines{fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
                         settings_.actionsPerEpisode, stepsPerAction_),
             fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|",
                         reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time,
                         reward_.liftWeight),
-            fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings()),
-            fmt::format("actuation   : |a| <= {:g}, smoothing {:g}", actuation_.maxAmplitude, actuation_.smoothing)};
+            fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings())};
+    for (const std::string& line : actuators_.describe())
+        lines.push_back(line);
+    return lines;
 }
 
 } // namespace dfdrl

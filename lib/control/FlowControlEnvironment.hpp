@@ -4,17 +4,18 @@
 //
 //   FlowControlEnvironment env(caseDir);
 //   Eigen::VectorXd s = env.reset();               // the stored developed flow, bit for bit
-//   rl::StepResult r = env.step(a);                // a in [−1, 1]: jet amplitude a · maxAmplitude
+//   rl::StepResult r = env.step(a);                // a in [−1, 1]^n: actuator k's amplitude a_k · maxAmplitude_k
 //   // r.observation: the sensor readings at the end of the action period
 //   // r.reward: C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T| over that period (control/Reward.hpp)
-//   // r.info: Cd, Cl, ClSquared, ClAbs (means over the period's time steps), Qstar (jet1, at
-//   //         the end), amplitude, time
+//   // r.info: Cd, Cl, ClSquared, ClAbs (means over the period's time steps), time, and per
+//   //         actuator its amplitude and report at the end (Actuators::addInfo: `amplitude` and
+//   //         `Qstar`, jet1's, for the paper's jets alone; `amplitude_<name>`, `Qstar_<name>`, ... for several)
 //   // r.truncated after actionsPerEpisode actions
 //
 // The case is a normal case folder: mesh, fields, a stored uncontrolled state (a time folder
 // written by cylinderFoamDRL) and its force history, constant/sensorProperties (the layout,
-// postProcessing/SensorLayout.hpp) and constant/controlProperties with `actuation`
-// (control/JetActuator.hpp) and
+// postProcessing/SensorLayout.hpp) and constant/controlProperties with `actuation` or
+// `actuators` (control/Actuators.hpp; one action component per actuator) and
 //
 //   environment:
 //     initialTime: 20          # the stored developed state to reset to (default: latest time)
@@ -25,12 +26,12 @@
 //
 // The environment writes nothing into the case: its function objects are off, and the forces
 // for the reward are computed from controlDict's forceCoeffs settings.  Every environment owns
-// its flow, jets and sensors, so several can step side by side in threads.
+// its flow, actuators and sensors, so several can step side by side in threads.
 #include <filesystem>
 #include <optional>
 
 #include "run/FlowCase.hpp"
-#include "control/JetActuator.hpp"
+#include "control/Actuators.hpp"
 #include "control/Reward.hpp"
 #include "postProcessing/SensorLayout.hpp"
 #include "rl/Environment.hpp"
@@ -47,7 +48,7 @@ struct EnvironmentSettings {
     static EnvironmentSettings read(const Dictionary& d);
 };
 
-/// The `actuation` and `environment` entries of the case's constant/controlProperties (both
+/// The `environment` and the actuators' entries of the case's constant/controlProperties (all
 /// optional; `controller` is cylinderFoamDRL's and ignored).
 std::pair<EnvironmentSettings, ActuationSettings> readEnvironmentProperties(const std::filesystem::path& caseDir);
 
@@ -60,11 +61,12 @@ public:
                            const ActuationSettings& actuation);
 
     int observationSize() const override { return static_cast<int>(sensors_.nReadings()); }
-    int actionSize() const override { return 1; }
+    int actionSize() const override { return actuators_.size(); }
     Eigen::VectorXd actionScale() const override;
 
     const EnvironmentSettings& settings() const { return settings_; }
-    const ActuationSettings& actuation() const { return actuator_.settings(); }
+    const ActuationSettings& actuation() const { return actuation_; }
+    const Actuators& actuators() const { return actuators_; }
     int stepsPerAction() const { return stepsPerAction_; }
     double baselineDrag() const { return reward_.baselineCd; }
     double initialTime() const { return initial_.time; }
@@ -85,14 +87,14 @@ private:
     EnvironmentSettings settings_;
     ActuationSettings actuation_;
     FlowCase case_;
-    JetActuator actuator_;
+    Actuators actuators_;
     int stepsPerAction_;
     SensorArray sensors_;
     ForceCoeffsSettings forceSettings_;
     std::vector<Label> forcePatches_;
     RewardSettings reward_;
     FlowState initial_;
-    double initialAmplitude_ = 0.0;
+    Eigen::VectorXd initialAmplitudes_;
     int actions_ = 0;
     std::vector<double> cd_, cl_; // the current action period's samples
 };

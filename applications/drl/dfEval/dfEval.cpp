@@ -9,7 +9,7 @@
 // there and prints mean C_D, the drag reduction against the stored uncontrolled run, std C_L,
 // C_L rms and St, next to the same figures of the uncontrolled flow.
 #include "run/FlowCase.hpp"
-#include "control/JetControl.hpp"
+#include "control/FlowControl.hpp"
 #include "control/PolicyEvaluation.hpp"
 #include "control/Reward.hpp"
 #include "core/Application.hpp"
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
 
         // The run, as cylinderFoamDRL does it.
         FlowCase flowCase(evaluation.dir);
-        const std::unique_ptr<JetControl> control = JetControl::read(flowCase);
+        const std::unique_ptr<FlowControl> control = FlowControl::read(flowCase);
         for (const std::string& line : flowCase.describe())
             log::info("{}", line);
         for (const std::string& line : control->describe())

@@ -1,14 +1,14 @@
-// cylinderFoamDRL: incompressible flow around the cylinder, with or without jet control.
+// cylinderFoamDRL: incompressible flow around the cylinder, with or without control of its actuators.
 //
 //   cylinderFoamDRL [-case DIR]
 //
 // Reads the case (system/, constant/, the start time folder), runs to endTime writing time
 // folders and postProcessing/ output, and prints a force and Strouhal summary.  If
-// constant/controlProperties names a controller, it sets the jets before every step.
+// constant/controlProperties names a controller, it sets the actuators before every step.
 #include <cstdio>
 
 #include "run/FlowCase.hpp"
-#include "control/JetControl.hpp"
+#include "control/FlowControl.hpp"
 #include "core/Log.hpp"
 #include "postProcessing/ForceStatistics.hpp"
 #include "core/Application.hpp"
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
                           "Incompressible Navier-Stokes around the cylinder, projection method.",
                           {}, [](const ApplicationArgs& args) {
         FlowCase flowCase(args.caseDir);
-        const std::unique_ptr<JetControl> control = JetControl::read(flowCase);
+        const std::unique_ptr<FlowControl> control = FlowControl::read(flowCase);
         for (const std::string& line : flowCase.describe())
             log::info("{}", line);
         for (const std::string& line : control ? control->describe() : std::vector<std::string>{"controller  : none"})

@@ -1,7 +1,10 @@
 #pragma once
-// The jets of a cylinderFoamDRL run, set from constant/controlProperties:
+// The actuators of a cylinderFoamDRL run and what drives them, set from constant/controlProperties:
 //
-//   actuation:  {...}     # control/JetActuator.hpp: signal, maxAmplitude, smoothing, actionInterval
+//   actuation:  {...}     # control/Actuators.hpp: one actuator (signal, maxAmplitude, smoothing,
+//                         # actionInterval), or
+//   actuators:  [...]     # a list of them, with
+//   actionInterval: ...   # one interval for all
 //   controller: {...}     # control/ControlLaw.hpp: none | constant | sinusoid | policy
 //   environment: {...}    # read by the RL applications only (control/FlowControlEnvironment.hpp)
 //
@@ -12,34 +15,34 @@
 #include <string>
 #include <vector>
 
+#include "control/Actuators.hpp"
 #include "control/ControlLaw.hpp"
 #include "run/FlowCase.hpp"
-#include "control/JetActuator.hpp"
 
 namespace dfdrl {
 
-class JetControl {
+class FlowControl {
 public:
     /// The control of `flowCase` from its constant/controlProperties; nullptr if the file does
     /// not exist or the controller is `none`.  Errors name file:line:key.
-    static std::unique_ptr<JetControl> read(FlowCase& flowCase);
+    static std::unique_ptr<FlowControl> read(FlowCase& flowCase);
 
-    JetControl(FlowCase& flowCase, const ActuationSettings& actuation, std::unique_ptr<ControlLaw> law);
+    FlowControl(FlowCase& flowCase, const ActuationSettings& actuation, std::unique_ptr<ControlLaw> law);
 
     /// Before each time step: a new action at the start of an action period, then one
-    /// smoothing step of the jets.
+    /// smoothing step of the actuators.
     void beforeStep();
 
-    const JetActuator& actuator() const { return actuator_; }
+    const Actuators& actuators() const { return actuators_; }
     int stepsPerAction() const { return stepsPerAction_; }
     std::vector<std::string> describe() const;
 
 private:
     /// The law's action for the period starting at step `timeIndex`.
-    double lawAction(long timeIndex);
+    Eigen::VectorXd lawAction(long timeIndex);
 
     FlowCase& case_;
-    JetActuator actuator_;
+    Actuators actuators_;
     int stepsPerAction_;
     std::unique_ptr<ControlLaw> law_;
 };
