@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../ErrorMessage.hpp"
+#include "PatchEntry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,10 @@
 #include "solvers/IncompressibleFlow.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::contains;
+using dfdrl::test::createCondition;
 using dfdrl::test::errorOf;
+using dfdrl::test::patchEntry;
 
 namespace {
 
@@ -46,22 +50,6 @@ JetConditionSettings jetSettings(int sign, double amplitude, JetProfile profile 
 // The blowing flow rate per unit depth of a condition's current face values.
 double flowRate(const JetCondition& jet) {
     return jetFlowRate(jet.mesh(), jet.patchIndex(), jet.refValue());
-}
-
-// A 0/U-style file with one patch entry; returns boundaryField.<patch>.
-foam::Dict patchEntry(const std::string& patch, const std::string& body) {
-    const std::string text = "boundaryField\n{\n    " + patch + "\n    {\n" + body + "    }\n}\n";
-    return foam::Dict::parse(text, "0/U").subDict("boundaryField").subDict(patch);
-}
-
-std::unique_ptr<BoundaryCondition> create(const PolyMesh& mesh, const std::string& patch, const foam::Dict& d,
-                                          int nComponents = 3) {
-    return boundaryConditions().create(d.word("type"), d.location("type"), mesh, mesh.findPatch(patch),
-                                       nComponents, d);
-}
-
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
 }
 
 } // namespace
@@ -194,7 +182,7 @@ TEST(JetCondition, ReadsAPatchEntryAndWritesWhatARestartNeeds) {
                                             "        signal jet;\n"
                                             "        amplitude 0.25;\n"
                                             "        value uniform (0 0 0);\n");
-    const std::unique_ptr<BoundaryCondition> bc = create(mesh, "jet2", d);
+    const std::unique_ptr<BoundaryCondition> bc = createCondition(mesh, "jet2", d);
     d.checkAllRead();
     auto* jet = dynamic_cast<JetCondition*>(bc.get());
     ASSERT_NE(jet, nullptr);
@@ -206,7 +194,7 @@ TEST(JetCondition, ReadsAPatchEntryAndWritesWhatARestartNeeds) {
 
     // Defaults: parabolic, signal `jet`, amplitude 0 (closed).
     const foam::Dict minimal = patchEntry("jet1", "type syntheticJet; centre (0.2 0.2 0); sign 1;\n");
-    const std::unique_ptr<BoundaryCondition> closed = create(mesh, "jet1", minimal);
+    const std::unique_ptr<BoundaryCondition> closed = createCondition(mesh, "jet1", minimal);
     minimal.checkAllRead();
     auto* jet1 = dynamic_cast<JetCondition*>(closed.get());
     ASSERT_NE(jet1, nullptr);
@@ -220,7 +208,7 @@ TEST(JetCondition, ReadsAPatchEntryAndWritesWhatARestartNeeds) {
     for (const auto& [key, value] : jet->entries())
         body += key + " " + value + ";\n";
     const foam::Dict again = patchEntry("jet2", body);
-    const std::unique_ptr<BoundaryCondition> restarted = create(mesh, "jet2", again);
+    const std::unique_ptr<BoundaryCondition> restarted = createCondition(mesh, "jet2", again);
     again.checkAllRead();
     EXPECT_EQ(dynamic_cast<JetCondition&>(*restarted).control(), jet->control());
     EXPECT_TRUE((restarted->refValue().array() == jet->refValue().array()).all());
@@ -271,7 +259,7 @@ TEST(JetCondition, DocumentedExampleParses) {
     const foam::Dict bf = d.subDict("boundaryField");
     std::vector<std::unique_ptr<BoundaryCondition>> jets;
     for (const std::string& name : bf.keys())
-        jets.push_back(create(mesh, name, bf.subDict(name)));
+        jets.push_back(createCondition(mesh, name, bf.subDict(name)));
     d.checkAllRead();
     ASSERT_EQ(jets.size(), 2u);
     for (auto& j : jets)
@@ -285,7 +273,7 @@ TEST(JetCondition, DocumentedExampleParses) {
 TEST(JetCondition, BadInputNamesFileLineAndKey) {
     const PolyMesh& mesh = gridII();
     const std::string unknownProfile = errorOf([&] {
-        create(mesh, "jet1",
+        createCondition(mesh, "jet1",
                patchEntry("jet1", "type syntheticJet;\nprofile tophat;\ncentre (0.2 0.2 0);\nsign 1;\n"));
     });
     EXPECT_TRUE(contains(unknownProfile, "0/U:6:boundaryField.jet1.profile")) << unknownProfile;
@@ -294,7 +282,7 @@ TEST(JetCondition, BadInputNamesFileLineAndKey) {
 
     for (const char* sign : {"0.5", "0", "2", "-1.5"}) {
         const std::string badSign = errorOf([&] {
-            create(mesh, "jet1",
+            createCondition(mesh, "jet1",
                    patchEntry("jet1",
                               std::string("type syntheticJet;\ncentre (0.2 0.2 0);\nsign ") + sign + ";\n"));
         });
@@ -303,28 +291,28 @@ TEST(JetCondition, BadInputNamesFileLineAndKey) {
     }
 
     const std::string missingCentre =
-        errorOf([&] { create(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\nsign 1;\n")); });
+        errorOf([&] { createCondition(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\nsign 1;\n")); });
     EXPECT_TRUE(contains(missingCentre, "centre")) << missingCentre;
 
     // Not on a circle about the centre: a wrong centre, and a straight patch (the inlet).
     const std::string offCentre = errorOf([&] {
-        create(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\ncentre (0.25 0.2 0);\nsign 1;\n"));
+        createCondition(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\ncentre (0.25 0.2 0);\nsign 1;\n"));
     });
     EXPECT_TRUE(contains(offCentre, "0/U:6:boundaryField.jet1.centre")) << offCentre;
     EXPECT_TRUE(contains(offCentre, "not an arc of a circle")) << offCentre;
     const std::string straight = errorOf([&] {
-        create(mesh, "inlet", patchEntry("inlet", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"));
+        createCondition(mesh, "inlet", patchEntry("inlet", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"));
     });
     EXPECT_TRUE(contains(straight, "'inlet' is not an arc of a circle")) << straight;
 
     const std::string scalar = errorOf([&] {
-        create(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"), 1);
+        createCondition(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"), 1);
     });
     EXPECT_TRUE(contains(scalar, "vector fields only")) << scalar;
 
     const foam::Dict typo =
         patchEntry("jet1", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\namplitdue 1;\n");
-    create(mesh, "jet1", typo);
+    createCondition(mesh, "jet1", typo);
     EXPECT_THROW(typo.checkAllRead(), InputError);
 }
 

@@ -6,6 +6,7 @@
 
 #include "../ErrorMessage.hpp"
 #include "../io/OpenFoamTools.hpp"
+#include "PatchEntry.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,10 @@
 #include "solvers/IncompressibleFlow.hpp"
 
 using namespace dfdrl;
+using dfdrl::test::contains;
+using dfdrl::test::createCondition;
 using dfdrl::test::errorOf;
+using dfdrl::test::patchEntry;
 
 namespace {
 
@@ -33,22 +37,6 @@ const PolyMesh& cylinderMesh() {
 
 RotatingWallSettings rotation(double omega, const Vector& origin = centre, const Vector& axis = {0, 0, 1}) {
     return {.origin = origin, .axis = axis, .omega = omega, .signal = "spin"};
-}
-
-// A 0/U-style file with one patch entry; returns boundaryField.<patch>.
-foam::Dict patchEntry(const std::string& patch, const std::string& body) {
-    const std::string text = "boundaryField\n{\n    " + patch + "\n    {\n" + body + "    }\n}\n";
-    return foam::Dict::parse(text, "0/U").subDict("boundaryField").subDict(patch);
-}
-
-std::unique_ptr<BoundaryCondition> create(const PolyMesh& mesh, const std::string& patch, const foam::Dict& d,
-                                          int nComponents = 3) {
-    return boundaryConditions().create(d.word("type"), d.location("type"), mesh, mesh.findPatch(patch),
-                                       nComponents, d);
-}
-
-bool contains(const std::string& s, const std::string& part) {
-    return s.find(part) != std::string::npos;
 }
 
 } // namespace
@@ -137,10 +125,10 @@ TEST(RotatingWallCondition, TheSignalSetsOmegaWhichItReports) {
 
 TEST(RotatingWallCondition, ReadsAPatchEntryAndAWrittenTimeFolderRestartsExactly) {
     const PolyMesh& mesh = cylinderMesh();
-    const std::unique_ptr<BoundaryCondition> read =
-        create(mesh, "cylinder",
-               patchEntry("cylinder",
-                          "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 2);\nomega 1.5;\n"));
+    const std::unique_ptr<BoundaryCondition> read = createCondition(
+        mesh, "cylinder",
+        patchEntry("cylinder",
+                   "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 2);\nomega 1.5;\n"));
     const auto& wall = dynamic_cast<const RotatingWallCondition&>(*read);
     EXPECT_EQ(wall.signalName(), "cylinder"); // the patch's name by default
     EXPECT_EQ(wall.control(), 1.5);
@@ -178,24 +166,27 @@ TEST(RotatingWallCondition, ReadsAPatchEntryAndAWrittenTimeFolderRestartsExactly
 TEST(RotatingWallCondition, BadInputNamesFileLineAndKey) {
     const PolyMesh& mesh = cylinderMesh();
     const std::string zeroAxis = errorOf([&] {
-        create(mesh, "cylinder",
-               patchEntry("cylinder",
-                          "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 0);\nomega 1;\n"));
+        createCondition(
+            mesh, "cylinder",
+            patchEntry("cylinder",
+                       "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 0);\nomega 1;\n"));
     });
     EXPECT_TRUE(contains(zeroAxis, "0/U:7:boundaryField.cylinder.axis")) << zeroAxis;
     EXPECT_TRUE(contains(zeroAxis, "must not be zero")) << zeroAxis;
 
     const std::string inPlane = errorOf([&] {
-        create(mesh, "cylinder",
-               patchEntry("cylinder",
-                          "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (1 0 0);\nomega 1;\n"));
+        createCondition(
+            mesh, "cylinder",
+            patchEntry("cylinder",
+                       "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (1 0 0);\nomega 1;\n"));
     });
     EXPECT_TRUE(contains(inPlane, "0/U:7:boundaryField.cylinder.axis")) << inPlane;
     EXPECT_TRUE(contains(inPlane, "not normal to the plane of the 2D mesh")) << inPlane;
 
     const std::string noOmega = errorOf([&] {
-        create(mesh, "cylinder",
-               patchEntry("cylinder", "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 1);\n"));
+        createCondition(
+            mesh, "cylinder",
+            patchEntry("cylinder", "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 1);\n"));
     });
     EXPECT_TRUE(contains(noOmega, "0/U")) << noOmega;
     EXPECT_TRUE(contains(noOmega, "omega")) << noOmega;
@@ -204,17 +195,18 @@ TEST(RotatingWallCondition, BadInputNamesFileLineAndKey) {
         const foam::Dict d = patchEntry(
             "cylinder", "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 1);\nomega 1;\n"
                         "signl spin;\n");
-        create(mesh, "cylinder", d);
+        createCondition(mesh, "cylinder", d);
         d.checkAllRead();
     });
     EXPECT_TRUE(contains(typo, "0/U:9:boundaryField.cylinder.signl")) << typo;
     EXPECT_TRUE(contains(typo, "signal")) << typo;
 
     const std::string scalar = errorOf([&] {
-        create(mesh, "cylinder",
-               patchEntry("cylinder",
-                          "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 1);\nomega 1;\n"),
-               1);
+        createCondition(
+            mesh, "cylinder",
+            patchEntry("cylinder",
+                       "type rotatingWallVelocity;\norigin (0.2 0.2 0);\naxis (0 0 1);\nomega 1;\n"),
+            1);
     });
     EXPECT_TRUE(contains(scalar, "0/U:5:boundaryField.cylinder.type")) << scalar;
     EXPECT_TRUE(contains(scalar, "vector fields only")) << scalar;
@@ -231,7 +223,7 @@ TEST(RotatingWallCondition, DocumentedExampleParses) {
     ASSERT_FALSE(entries.empty());
     const foam::Dict d = foam::Dict::parse("boundaryField\n{\n" + entries + "}\n", "docs/case-format.md");
     const std::unique_ptr<BoundaryCondition> wall =
-        create(cylinderMesh(), "cylinder", d.subDict("boundaryField").subDict("cylinder"));
+        createCondition(cylinderMesh(), "cylinder", d.subDict("boundaryField").subDict("cylinder"));
     d.checkAllRead();
     EXPECT_EQ(wall->type(), "rotatingWallVelocity");
 }
