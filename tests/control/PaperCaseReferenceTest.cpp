@@ -7,7 +7,8 @@
 //
 // Covered: the RL environment (rewards, forces, Q*, amplitude, observation of a fixed episode),
 // cylinderFoamDRL with an open-loop law (the jets' written amplitude and the force file), and a
-// short dfTrain (learning curve, evaluation) whose policy dfEval then runs.
+// short dfTrain (learning curve, evaluation) whose policy dfEval then runs; each with the jets as
+// the tutorials give them (`actuation`) and as a list of one actuator (`actuators`).
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -53,6 +54,26 @@ std::string writtenAmplitude(const fs::path& U, const std::string& patch) {
     return std::regex_search(text, m, entry) ? m[1].str() : "(none)";
 }
 
+/// A copy of the developed coarse case, its jets given as `actuation` or as a one-actuator `actuators` list.
+fs::path referenceCase(const std::string& name, bool listForm) {
+    const fs::path dir = copyOfDevelopedCase(name + (listForm ? "List" : ""));
+    if (listForm)
+        substituteInFile(
+            dir / "constant/controlProperties", "actuation:\n(  .*\n){4}",
+            "actuators:\n  - name: jets\n    signal: jet\n    maxAmplitude: 1.5\n    smoothing: 0.1\n"
+            "actionInterval: 0.025\n");
+    EXPECT_EQ(readFile(dir / "constant/controlProperties").find("actuation:") == std::string::npos, listForm);
+    return dir;
+}
+
+const bool forms[] = {false, true};
+
+/// Removes a test's case unless the test failed (then it is kept to look at).
+void removeUnlessFailed(const fs::path& dir) {
+    if (!::testing::Test::HasFailure())
+        fs::remove_all(dir);
+}
+
 RunResult app(const std::string& name, const fs::path& dir, const std::string& options = "") {
     return run((binDir / name).string() + " -case " + dir.string() + " " + options);
 }
@@ -60,74 +81,90 @@ RunResult app(const std::string& name, const fs::path& dir, const std::string& o
 } // namespace
 
 TEST(PaperCaseReference, EnvironmentEpisodeIsBitForBitTheSame) {
-    FlowControlEnvironment env(copyOfDevelopedCase("referenceEpisode"));
-    env.reset();
-    const std::vector<double> actions{0.9, -0.6, 0.3, -1.0, 0.5, 0.0};
-    std::vector<std::string> got;
-    Eigen::VectorXd last;
-    for (double a : actions) {
-        const rl::StepResult r = env.step(Eigen::VectorXd::Constant(1, a));
-        got.push_back(fmt::format("{} {} {} {} {}", hex(r.reward), hex(r.info.at("Cd")), hex(r.info.at("Cl")),
-                                  hex(r.info.at("Qstar")), hex(r.info.at("amplitude"))));
-        last = r.observation;
+    for (const bool listForm : forms) {
+        SCOPED_TRACE(listForm ? "actuators" : "actuation");
+        const fs::path dir = referenceCase("referenceEpisode", listForm);
+        FlowControlEnvironment env(dir);
+        env.reset();
+        const std::vector<double> actions{0.9, -0.6, 0.3, -1.0, 0.5, 0.0};
+        std::vector<std::string> got;
+        Eigen::VectorXd last;
+        for (double a : actions) {
+            const rl::StepResult r = env.step(Eigen::VectorXd::Constant(1, a));
+            got.push_back(fmt::format("{} {} {} {} {}", hex(r.reward), hex(r.info.at("Cd")),
+                                      hex(r.info.at("Cl")), hex(r.info.at("Qstar")),
+                                      hex(r.info.at("amplitude"))));
+            last = r.observation;
+        }
+        // reward, C_D, C_L, Q* and amplitude of each action
+        const std::vector<std::string> expected{
+            "-0x1.2d4fbbf9c0386p-4 0x1.9cb83be223aa9p+1 "
+            "-0x1.f9d46163a2cb4p-4 0x1.400a87088c8ebp-4 0x1.57d1a0800b9efp+0",
+            "-0x1.44ccbae34af72p-2 0x1.a16a0853a9f8bp+1 0x1.18b3a579efac4p+1 "
+            "-0x1.a76c3344026e4p-5 -0x1.c6e196fdde3cfp-1",
+            "-0x1.8e95ce27f887fp-4 0x1.9f0eda744a86p+1 -0x1.6d257040a1cd6p-3 "
+            "0x1.a65b676c8bcb7p-6 0x1.c5bc86a2bcd9ap-2",
+            "-0x1.8c861b1f68a32p-3 0x1.983645f86db3cp+1 0x1.ad1a48c39c1b2p+0 "
+            "-0x1.630e9bc5be0c2p-4 -0x1.7d6fb3be8a296p+0",
+            "-0x1.d67ecebb3fe9ap-4 0x1.92abdbf92b64cp+1 "
+            "-0x1.525230028f74bp+0 0x1.5ff104c6aa3abp-5 0x1.7a16dacb9e7b9p-1",
+            "0x1.587167851bf54p-6 0x1.918b07c03294cp+1 -0x1.a03962856c15fp-5 "
+            "0x1.d056fbe34f2cap-13 0x1.f2d69b4b23635p-9"};
+        EXPECT_EQ(got, expected);
+        ASSERT_EQ(last.size(), 1);
+        EXPECT_EQ(hex(last[0]), "-0x1.30dba5a646637p-2");
+        removeUnlessFailed(dir);
     }
-    // reward, C_D, C_L, Q* and amplitude of each action
-    const std::vector<std::string> expected{"-0x1.2d4fbbf9c0386p-4 0x1.9cb83be223aa9p+1 "
-                                            "-0x1.f9d46163a2cb4p-4 0x1.400a87088c8ebp-4 0x1.57d1a0800b9efp+0",
-                                            "-0x1.44ccbae34af72p-2 0x1.a16a0853a9f8bp+1 0x1.18b3a579efac4p+1 "
-                                            "-0x1.a76c3344026e4p-5 -0x1.c6e196fdde3cfp-1",
-                                            "-0x1.8e95ce27f887fp-4 0x1.9f0eda744a86p+1 -0x1.6d257040a1cd6p-3 "
-                                            "0x1.a65b676c8bcb7p-6 0x1.c5bc86a2bcd9ap-2",
-                                            "-0x1.8c861b1f68a32p-3 0x1.983645f86db3cp+1 0x1.ad1a48c39c1b2p+0 "
-                                            "-0x1.630e9bc5be0c2p-4 -0x1.7d6fb3be8a296p+0",
-                                            "-0x1.d67ecebb3fe9ap-4 0x1.92abdbf92b64cp+1 "
-                                            "-0x1.525230028f74bp+0 0x1.5ff104c6aa3abp-5 0x1.7a16dacb9e7b9p-1",
-                                            "0x1.587167851bf54p-6 0x1.918b07c03294cp+1 -0x1.a03962856c15fp-5 "
-                                            "0x1.d056fbe34f2cap-13 0x1.f2d69b4b23635p-9"};
-    EXPECT_EQ(got, expected);
-    ASSERT_EQ(last.size(), 1);
-    EXPECT_EQ(hex(last[0]), "-0x1.30dba5a646637p-2");
 }
 
 TEST(PaperCaseReference, OpenLoopRunIsBitForBitTheSame) {
-    const fs::path dir = copyOfDevelopedCase("referenceSinusoid");
-    substituteInFile(dir / "system/controlDict", "endTime: 4", "endTime: 4.1");
-    substituteInFile(dir / "constant/controlProperties", "type: none",
-                     "type: sinusoid\n  amplitude: 1.0\n  frequency: 3.0");
-    const RunResult r = app("cylinderFoamDRL", dir);
-    ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_EQ(writtenAmplitude(dir / "4.1/U", "jet1"), "0.9867580164929586");
-    EXPECT_EQ(writtenAmplitude(dir / "4.1/U", "jet2"), "0.9867580164929586");
-    EXPECT_EQ(lastLine(dir / "postProcessing/forceCoeffs/4/coefficient.dat"),
-              "4.1\t3.277434559\t-0.5016938901\t2.543274603\t0.7341599556\t-0.5254827146\t0.02378882448\t"
-              "0.05740725436\t-0.05740725436");
+    for (const bool listForm : forms) {
+        SCOPED_TRACE(listForm ? "actuators" : "actuation");
+        const fs::path dir = referenceCase("referenceSinusoid", listForm);
+        substituteInFile(dir / "system/controlDict", "endTime: 4", "endTime: 4.1");
+        substituteInFile(dir / "constant/controlProperties", "type: none",
+                         "type: sinusoid\n  amplitude: 1.0\n  frequency: 3.0");
+        const RunResult r = app("cylinderFoamDRL", dir);
+        ASSERT_EQ(r.status, 0) << r.output;
+        EXPECT_EQ(writtenAmplitude(dir / "4.1/U", "jet1"), "0.9867580164929586");
+        EXPECT_EQ(writtenAmplitude(dir / "4.1/U", "jet2"), "0.9867580164929586");
+        EXPECT_EQ(lastLine(dir / "postProcessing/forceCoeffs/4/coefficient.dat"),
+                  "4.1\t3.277434559\t-0.5016938901\t2.543274603\t0.7341599556\t-0.5254827146\t0.02378882448\t"
+                  "0.05740725436\t-0.05740725436");
+        removeUnlessFailed(dir);
+    }
 }
 
 TEST(PaperCaseReference, ShortTrainingAndItsEvaluationAreTheSame) {
-    const fs::path dir = copyOfDevelopedCase("referenceTraining");
-    substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 4");
-    std::ofstream(dir / "constant/agentProperties")
-        << "state:\n  type: dynamicFeature\n  history: 4\n"
-           "sac:\n  actorHidden: [16, 16]\n  criticHidden: [16, 16]\n"
-           "  batchSize: 8\n  warmupSteps: 6\n"
-           "training:\n  episodes: 4\n  environments: 2\n"
-           "  checkpointInterval: 4\n  evaluationInterval: 4\n  seed: 5\n";
-    const RunResult train = app("dfTrain", dir);
-    ASSERT_EQ(train.status, 0) << train.output;
-    const std::vector<std::string> curve{
-        "1\t0\t8\t-0.64789665\t3.2703128\t0.19614328\t0.81214225\t0.69586351\t-3.38754",
-        "2\t1\t8\t-0.61103241\t3.1925564\t1.2336104\t1.1391784\t1.3824708\t-0.929358",
-        "3\t0\t16\t-0.5881755\t3.1897863\t1.15033\t1.276805\t1.4627746\t-0.841782",
-        "4\t1\t16\t-0.50315839\t3.2128836\t0.69899875\t1.5273635\t1.0362082\t-1.57198"};
-    EXPECT_EQ(rowsWithoutWallTime(dir / "training/learningCurve.dat"), curve);
-    const std::vector<std::string> evaluation{
-        "4\t16\t-0.49728752\t3.2239949\t0.63486363\t0.31106609\t0.6383338\t-1.92325"};
-    EXPECT_EQ(rowsWithoutWallTime(dir / "training/evaluation.dat"), evaluation);
+    for (const bool listForm : forms) {
+        SCOPED_TRACE(listForm ? "actuators" : "actuation");
+        const fs::path dir = referenceCase("referenceTraining", listForm);
+        substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100",
+                         "actionsPerEpisode: 4");
+        std::ofstream(dir / "constant/agentProperties")
+            << "state:\n  type: dynamicFeature\n  history: 4\n"
+               "sac:\n  actorHidden: [16, 16]\n  criticHidden: [16, 16]\n"
+               "  batchSize: 8\n  warmupSteps: 6\n"
+               "training:\n  episodes: 4\n  environments: 2\n"
+               "  checkpointInterval: 4\n  evaluationInterval: 4\n  seed: 5\n";
+        const RunResult train = app("dfTrain", dir);
+        ASSERT_EQ(train.status, 0) << train.output;
+        const std::vector<std::string> curve{
+            "1\t0\t8\t-0.64789665\t3.2703128\t0.19614328\t0.81214225\t0.69586351\t-3.38754",
+            "2\t1\t8\t-0.61103241\t3.1925564\t1.2336104\t1.1391784\t1.3824708\t-0.929358",
+            "3\t0\t16\t-0.5881755\t3.1897863\t1.15033\t1.276805\t1.4627746\t-0.841782",
+            "4\t1\t16\t-0.50315839\t3.2128836\t0.69899875\t1.5273635\t1.0362082\t-1.57198"};
+        EXPECT_EQ(rowsWithoutWallTime(dir / "training/learningCurve.dat"), curve);
+        const std::vector<std::string> evaluation{
+            "4\t16\t-0.49728752\t3.2239949\t0.63486363\t0.31106609\t0.6383338\t-1.92325"};
+        EXPECT_EQ(rowsWithoutWallTime(dir / "training/evaluation.dat"), evaluation);
 
-    const RunResult eval = app("dfEval", dir, "-actions 2");
-    ASSERT_EQ(eval.status, 0) << eval.output;
-    EXPECT_EQ(writtenAmplitude(dir / "evaluation/4.05/U", "jet1"), "0.2555665755543888");
-    EXPECT_EQ(lastLine(dir / "evaluation/postProcessing/forceCoeffs/4/coefficient.dat"),
-              "4.05\t3.238983715\t0.8248592123\t2.546181439\t0.6928022761\t0.7204038504\t0.1044553619\t"
-              "0.01486826067\t-0.01486826067");
+        const RunResult eval = app("dfEval", dir, "-actions 2");
+        ASSERT_EQ(eval.status, 0) << eval.output;
+        EXPECT_EQ(writtenAmplitude(dir / "evaluation/4.05/U", "jet1"), "0.2555665755543888");
+        EXPECT_EQ(lastLine(dir / "evaluation/postProcessing/forceCoeffs/4/coefficient.dat"),
+                  "4.05\t3.238983715\t0.8248592123\t2.546181439\t0.6928022761\t0.7204038504\t0.1044553619\t"
+                  "0.01486826067\t-0.01486826067");
+        removeUnlessFailed(dir);
+    }
 }
