@@ -44,6 +44,29 @@ inline void substituteInFile(const std::filesystem::path& f, const std::string& 
     std::ofstream(f) << text;
 }
 
+/// Makes the cylinder wall of the field file `U` (0/U or a time folder's) a rotatingWallVelocity at rest
+/// about the cylinder's axis, following the signal `omega`: the noSlip wall's flow until an actuator turns it.
+inline void makeCylinderRotate(const std::filesystem::path& U) {
+    substituteInFile(U, "(cylinder\\s*\\{\\s*)type\\s+noSlip;",
+                     "$1type rotatingWallVelocity; origin (0.2 0.2 0); axis (0 0 1); omega 0; signal omega;");
+}
+
+/// The actuators of the coarse tutorial with its cylinder turning (makeCylinderRotate): the jets and the
+/// rotation, in constant/controlProperties' words, to replace its `actuation` entry with.
+inline const char* jetsAndRotation = "actuators:\n"
+                                     "  - name: jets\n"
+                                     "    signal: jet\n"
+                                     "    maxAmplitude: 1.5\n"
+                                     "  - name: rotation\n"
+                                     "    signal: omega\n"
+                                     "    maxAmplitude: 20    # [rad/s]: the wall at ωD/2 = 1 = Ū\n"
+                                     "actionInterval: 0.025\n";
+
+/// Replaces the `actuation` entry of a tutorial copy's constant/controlProperties with `actuators`.
+inline void replaceActuation(const std::filesystem::path& caseDir, const std::string& actuators) {
+    substituteInFile(caseDir / "constant/controlProperties", "actuation:\n(  .*\n){4}", actuators);
+}
+
 /// A copy of the Re100 tutorial in the temporary folder, meshed with the coarse preset by
 /// cylinderMesh, whose result goes to `mesher`.
 inline std::filesystem::path coarseTutorialCopy(const std::string& name, RunResult& mesher) {

@@ -118,6 +118,18 @@ TEST(CylinderFoamDRL, RestartUnderSinusoidalControlContinuesBitForBit) {
     });
 }
 
+// With two actuators, the jets and the turning cylinder (amplitude and ω both from the written time folder),
+// each on a sinusoid of its own.
+TEST(CylinderFoamDRL, RestartUnderTwoActuatorsContinuesBitForBit) {
+    expectRestartContinuesBitForBit("twoActuators", [](const fs::path& dir) {
+        makeCylinderRotate(dir / "0/U");
+        replaceActuation(dir, std::regex_replace(jetsAndRotation, std::regex("actionInterval: 0.025"),
+                                                 "actionInterval: 0.0025"));
+        substituteInFile(dir / "constant/controlProperties", "type: none ",
+                         "type: sinusoid\n  amplitude: [1, 15]\n  frequency: [7.3, 11]\n  phase: [10, 0]\n ");
+    });
+}
+
 // With a non-orthogonal corrector the next step starts from the last δp: written as pressureIncrement.
 TEST(CylinderFoamDRL, RestartWithANonOrthogonalCorrectorContinuesBitForBit) {
     expectRestartContinuesBitForBit("corrector", [](const fs::path& dir) {

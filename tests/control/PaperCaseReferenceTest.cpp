@@ -58,10 +58,8 @@ std::string writtenAmplitude(const fs::path& U, const std::string& patch) {
 fs::path referenceCase(const std::string& name, bool listForm) {
     const fs::path dir = copyOfDevelopedCase(name + (listForm ? "List" : ""));
     if (listForm)
-        substituteInFile(
-            dir / "constant/controlProperties", "actuation:\n(  .*\n){4}",
-            "actuators:\n  - name: jets\n    signal: jet\n    maxAmplitude: 1.5\n    smoothing: 0.1\n"
-            "actionInterval: 0.025\n");
+        replaceActuation(dir, "actuators:\n  - name: jets\n    signal: jet\n    maxAmplitude: 1.5\n    smoothing: 0.1\n"
+                              "actionInterval: 0.025\n");
     EXPECT_EQ(readFile(dir / "constant/controlProperties").find("actuation:") == std::string::npos, listForm);
     return dir;
 }

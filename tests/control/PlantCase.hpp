@@ -24,13 +24,6 @@ inline std::filesystem::path copyOfCoarseTutorial(const std::string& name) {
     return dir;
 }
 
-/// Makes the cylinder wall of the field file `U` (0/U or a time folder's) a rotatingWallVelocity at rest
-/// about the cylinder's axis, following the signal `omega`: the noSlip wall's flow until an actuator turns it.
-inline void makeCylinderRotate(const std::filesystem::path& U) {
-    substituteInFile(U, "(cylinder\\s*\\{\\s*)type\\s+noSlip;",
-                     "$1type rotatingWallVelocity; origin (0.2 0.2 0); axis (0 0 1); omega 0; signal omega;");
-}
-
 /// The uncontrolled coarse flow developed to t = 4, written at t = 4 with its force history.
 inline const std::filesystem::path& developedCase() {
     namespace fs = std::filesystem;
