@@ -260,6 +260,46 @@ TEST(ActuationSettings, BadListsNameFileLineAndKey) {
 }
 
 namespace {
+/// The ```yaml blocks of a documentation file, in order.
+std::vector<std::string> yamlBlocks(const fs::path& file) {
+    std::istringstream in(test::readFile(file));
+    std::vector<std::string> blocks;
+    bool inside = false;
+    for (std::string line; std::getline(in, line);) {
+        if (!inside && line == "```yaml")
+            blocks.emplace_back();
+        else if (line.rfind("```", 0) == 0)
+            inside = false;
+        else if (inside)
+            blocks.back() += line + "\n";
+        inside = inside || line == "```yaml";
+    }
+    return blocks;
+}
+} // namespace
+
+TEST(ActuationSettings, DocumentedExamplesParse) {
+    // docs/control.md's two forms and its sinusoid for two actuators, on the case they are written for.
+    const std::vector<std::string> blocks = yamlBlocks(fs::path(DFDRL_SOURCE_DIR) / "docs/control.md");
+    const auto starting = [&](const std::string& key) {
+        const auto b = std::find_if(blocks.begin(), blocks.end(),
+                                    [&](const std::string& t) { return t.rfind(key, 0) == 0; });
+        EXPECT_NE(b, blocks.end()) << key;
+        return b == blocks.end() ? std::string() : *b;
+    };
+    EXPECT_EQ(settingsFrom(starting("actuation:")).actionSize(), 1);
+    const std::string actuators = starting("actuators:");
+    EXPECT_EQ(settingsFrom(actuators).maxAmplitudes(), Eigen::Vector2d(1.5, 20.0));
+    const fs::path dir = test::copyOfCoarseTutorial("documented");
+    test::makeCylinderRotate(dir / "0/U");
+    std::ofstream(dir / "constant/controlProperties") << actuators << starting("controller:");
+    FlowCase flowCase(dir);
+    const std::unique_ptr<FlowControl> control = FlowControl::read(flowCase);
+    control->beforeStep();
+    EXPECT_EQ(control->actuators().action(), Eigen::Vector2d(0.0, 10.0)); // amplitude · sin(phase) at t = 0
+}
+
+namespace {
 std::string controlError(const std::string& text) {
     const fs::path dir = test::copyOfCoarseTutorial("controlError");
     std::ofstream(dir / "constant/controlProperties") << text;
