@@ -86,9 +86,11 @@ class FlowControlEnv(_EnvBase):
     state="sensors": the observation is the sensor readings at the end of each action period.
     state="agent": the state the case's agent sees (constant/agentProperties `state:`, e.g. the
     dynamic feature of the last 30 readings and actions, with its running standardisation).
-    Actions are in [-1, 1]^n (clipped, then scaled to the jets' velocity, as in dfTrain); the
-    reward is dfTrain's; `truncated` comes after `actions_per_episode` actions; info holds the
-    period's means (Cd, Cl, ...), the jet amplitude and the time.
+    Actions are in [-1, 1]^n, one component per actuator of controlProperties (n = 1 for the paper's
+    jets; clipped, then scaled by each actuator's maxAmplitude, as in dfTrain); the reward is
+    dfTrain's; `truncated` comes after `actions_per_episode` actions; info holds the period's means
+    (Cd, Cl, ...), each actuator's amplitude and report (`amplitude` and `Qstar` for the jets alone,
+    `amplitude_<name>`, ... for several; docs/control.md) and the time.
     """
 
     metadata = {"render_modes": []}

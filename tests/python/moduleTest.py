@@ -8,6 +8,7 @@ Without NumPy the file exits with 77 (skipped).
 """
 import importlib.util
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -221,6 +222,37 @@ class ModuleTest(unittest.TestCase):
             r = subprocess.run([sys.executable, "-c", code, CASE], env=environment, capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(r.stdout, "13 (1,)\n")
+
+    def test_twoActuatorsMakeATwoComponentActionSpace(self):
+        # The jets and the cylinder wall turning (docs/control.md, "Two actuators"): one component each.
+        with tempfile.TemporaryDirectory() as tmp:
+            case = os.path.join(tmp, "case")
+            shutil.copytree(CASE, case)
+            for field in ("0/U", "5/U"):
+                path = os.path.join(case, field)
+                with open(path) as f:
+                    text = f.read()
+                with open(path, "w") as f:
+                    f.write(re.sub(r"(cylinder\s*\{\s*)type\s+noSlip;", r"\1type rotatingWallVelocity; "
+                                   r"origin (0.2 0.2 0); axis (0 0 1); omega 0; signal omega;", text))
+            path = os.path.join(case, "constant", "controlProperties")
+            with open(path) as f:
+                text = f.read()
+            with open(path, "w") as f:
+                f.write(re.sub(r"actuation:\n(  .*\n){4}", "actuators:\n"
+                               "  - {name: jets, signal: jet, maxAmplitude: 1.5}\n"
+                               "  - {name: rotation, signal: omega, maxAmplitude: 20}\n"
+                               "actionInterval: 0.025\n", text))
+            env = self.dfdrl.FlowControlEnv(case=case)
+            self.assertEqual(env.action_space.shape, (2,))
+            np.testing.assert_array_equal(env.core.action_scale, [1.5, 20.0])
+            env.reset()
+            info = env.step(np.array([0.0, 0.5]))[4]
+            self.assertEqual(info["amplitude_jets"], 0.0)
+            self.assertAlmostEqual(info["amplitude_rotation"], 10.0 * (1.0 - 0.9 ** 50), places=12)
+            self.assertEqual(info["omega_rotation"], info["amplitude_rotation"])
+            with self.assertRaisesRegex(ValueError, r"1 × 2 .* not 1 × 1"):
+                env.step([0.1])
 
     def test_badInputIsRefusedWithAClearMessage(self):
         env = self.dfdrl.FlowControlEnv(case=CASE)
