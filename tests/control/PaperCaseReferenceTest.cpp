@@ -26,16 +26,6 @@ std::string hex(double x) {
     return fmt::format("{:a}", x);
 }
 
-/// The last data line of a file.
-std::string lastLine(const fs::path& file) {
-    std::istringstream in(readFile(file));
-    std::string last;
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty() && line[0] != '#')
-            last = line;
-    return last;
-}
-
 /// The rows of training/<file> without their wall-time column.
 std::vector<std::string> rowsWithoutWallTime(const fs::path& file) {
     std::istringstream in(readFile(file));
@@ -58,8 +48,9 @@ std::string writtenAmplitude(const fs::path& U, const std::string& patch) {
 fs::path referenceCase(const std::string& name, bool listForm) {
     const fs::path dir = copyOfDevelopedCase(name + (listForm ? "List" : ""));
     if (listForm)
-        replaceActuation(dir, "actuators:\n  - name: jets\n    signal: jet\n    maxAmplitude: 1.5\n    smoothing: 0.1\n"
-                              "actionInterval: 0.025\n");
+        replaceActuation(
+            dir, "actuators:\n  - name: jets\n    signal: jet\n    maxAmplitude: 1.5\n    smoothing: 0.1\n"
+                 "actionInterval: 0.025\n");
     EXPECT_EQ(readFile(dir / "constant/controlProperties").find("actuation:") == std::string::npos, listForm);
     return dir;
 }
@@ -126,7 +117,7 @@ TEST(PaperCaseReference, OpenLoopRunIsBitForBitTheSame) {
         ASSERT_EQ(r.status, 0) << r.output;
         EXPECT_EQ(writtenAmplitude(dir / "4.1/U", "jet1"), "0.9867580164929586");
         EXPECT_EQ(writtenAmplitude(dir / "4.1/U", "jet2"), "0.9867580164929586");
-        EXPECT_EQ(lastLine(dir / "postProcessing/forceCoeffs/4/coefficient.dat"),
+        EXPECT_EQ(lastDataLine(dir / "postProcessing/forceCoeffs/4/coefficient.dat"),
                   "4.1\t3.277434559\t-0.5016938901\t2.543274603\t0.7341599556\t-0.5254827146\t0.02378882448\t"
                   "0.05740725436\t-0.05740725436");
         removeUnlessFailed(dir);
@@ -139,12 +130,7 @@ TEST(PaperCaseReference, ShortTrainingAndItsEvaluationAreTheSame) {
         const fs::path dir = referenceCase("referenceTraining", listForm);
         substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100",
                          "actionsPerEpisode: 4");
-        std::ofstream(dir / "constant/agentProperties")
-            << "state:\n  type: dynamicFeature\n  history: 4\n"
-               "sac:\n  actorHidden: [16, 16]\n  criticHidden: [16, 16]\n"
-               "  batchSize: 8\n  warmupSteps: 6\n"
-               "training:\n  episodes: 4\n  environments: 2\n"
-               "  checkpointInterval: 4\n  evaluationInterval: 4\n  seed: 5\n";
+        std::ofstream(dir / "constant/agentProperties") << shortTrainingAgent;
         const RunResult train = app("dfTrain", dir);
         ASSERT_EQ(train.status, 0) << train.output;
         const std::vector<std::string> curve{
@@ -160,7 +146,7 @@ TEST(PaperCaseReference, ShortTrainingAndItsEvaluationAreTheSame) {
         const RunResult eval = app("dfEval", dir, "-actions 2");
         ASSERT_EQ(eval.status, 0) << eval.output;
         EXPECT_EQ(writtenAmplitude(dir / "evaluation/4.05/U", "jet1"), "0.2555665755543888");
-        EXPECT_EQ(lastLine(dir / "evaluation/postProcessing/forceCoeffs/4/coefficient.dat"),
+        EXPECT_EQ(lastDataLine(dir / "evaluation/postProcessing/forceCoeffs/4/coefficient.dat"),
                   "4.05\t3.238983715\t0.8248592123\t2.546181439\t0.6928022761\t0.7204038504\t0.1044553619\t"
                   "0.01486826067\t-0.01486826067");
         removeUnlessFailed(dir);

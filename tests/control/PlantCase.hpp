@@ -67,4 +67,22 @@ inline std::filesystem::path copyOfDevelopedCase(const std::string& name) {
     return dir;
 }
 
+/// The last line of a file that is not a comment: a force file's last row.
+inline std::string lastDataLine(const std::filesystem::path& file) {
+    std::istringstream in(readFile(file));
+    std::string last;
+    for (std::string line; std::getline(in, line);)
+        if (!line.empty() && line[0] != '#')
+            last = line;
+    return last;
+}
+
+/// constant/agentProperties of a short training: 4 episodes on 2 environments, small networks, a few
+/// random actions first, so that the last episodes update the agent.
+inline const char* shortTrainingAgent = "state:\n  type: dynamicFeature\n  history: 4\n"
+                                        "sac:\n  actorHidden: [16, 16]\n  criticHidden: [16, 16]\n"
+                                        "  batchSize: 8\n  warmupSteps: 6\n"
+                                        "training:\n  episodes: 4\n  environments: 2\n"
+                                        "  checkpointInterval: 4\n  evaluationInterval: 4\n  seed: 5\n";
+
 } // namespace dfdrl::test

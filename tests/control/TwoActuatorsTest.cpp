@@ -42,16 +42,6 @@ Episode episode(FlowControlEnvironment& env, const Eigen::VectorXd& action, int 
     return e;
 }
 
-/// The last data line of a file.
-std::string lastLine(const fs::path& file) {
-    std::istringstream in(readFile(file));
-    std::string last;
-    for (std::string line; std::getline(in, line);)
-        if (!line.empty() && line[0] != '#')
-            last = line;
-    return last;
-}
-
 } // namespace
 
 TEST(TwoActuators, AtRestTheTurningWallIsThePapersCaseBitForBit) {
@@ -110,12 +100,7 @@ TEST(TwoActuators, RotationLiftsTheCylinderAsTheMagnusEffectSays) {
 TEST(TwoActuators, TrainingAndEvaluationRunATwoActionPolicy) {
     const fs::path dir = twoActuatorCase("training");
     substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 4");
-    std::ofstream(dir / "constant/agentProperties")
-        << "state:\n  type: dynamicFeature\n  history: 4\n"
-           "sac:\n  actorHidden: [16, 16]\n  criticHidden: [16, 16]\n"
-           "  batchSize: 8\n  warmupSteps: 6\n"
-           "training:\n  episodes: 4\n  environments: 2\n"
-           "  checkpointInterval: 4\n  evaluationInterval: 4\n  seed: 5\n";
+    std::ofstream(dir / "constant/agentProperties") << shortTrainingAgent;
     const RunResult train = run((binDir / "dfTrain").string() + " -case " + dir.string());
     ASSERT_EQ(train.status, 0) << train.output;
     EXPECT_NE(
@@ -132,7 +117,7 @@ TEST(TwoActuators, TrainingAndEvaluationRunATwoActionPolicy) {
                   "# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\tomega_cylinder\tQstar_jet1\tQstar_jet2\n"),
               std::string::npos);
     // Both actuators moved, and the written time holds where each got to.
-    std::istringstream row(lastLine(forces));
+    std::istringstream row(lastDataLine(forces));
     std::vector<double> values;
     for (double v; row >> v;)
         values.push_back(v);
