@@ -15,20 +15,22 @@ namespace {
 
 /// `key` for each of the n components of the action (one per actuator): one number for all, or a list of
 /// one number per component, each in [lo, hi]; `fallback` for all when the key is absent (none: required).
-Eigen::VectorXd perComponent(const Dictionary& d, const std::string& key, Eigen::Index n, double lo, double hi,
-                             std::optional<double> fallback = std::nullopt) {
+Eigen::VectorXd perComponent(const Dictionary& d, const std::string& key, Eigen::Index n, double lo,
+                             double hi, std::optional<double> fallback = std::nullopt) {
     if (!d.has(key) && fallback)
         return Eigen::VectorXd::Constant(n, *fallback);
     if (!d.has(key) || !d.node()[key].IsSequence())
         return Eigen::VectorXd::Constant(n, d.getInRange(key, lo, hi));
     const std::vector<double> v = d.get<std::vector<double>>(key);
     if (static_cast<Eigen::Index>(v.size()) != n)
-        throw d.error(key, fmt::format("{} values for an action of {} components: give one per actuator, or one "
-                                       "number for all",
-                                       v.size(), n));
+        throw d.error(key,
+                      fmt::format("{} values for an action of {} components: give one per actuator, or one "
+                                  "number for all",
+                                  v.size(), n));
     for (double x : v)
         if (!(x >= lo && x <= hi))
-            throw d.error(key, fmt::format("value {:g} is outside the allowed range [{:g}, {:g}]", x, lo, hi));
+            throw d.error(key,
+                          fmt::format("value {:g} is outside the allowed range [{:g}, {:g}]", x, lo, hi));
     return Eigen::Map<const Eigen::VectorXd>(v.data(), n);
 }
 
@@ -44,7 +46,9 @@ public:
     ConstantLaw(const Dictionary& d, const ControlLawContext& ctx)
         : amplitude_(perComponent(d, "amplitude", ctx.actionScale.size(), -1e300, 1e300)) {}
     Eigen::VectorXd action(const FlowView&) override { return amplitude_; }
-    std::string describe() const override { return fmt::format("constant, amplitude {}", components(amplitude_)); }
+    std::string describe() const override {
+        return fmt::format("constant, amplitude {}", components(amplitude_));
+    }
 
 private:
     Eigen::VectorXd amplitude_;
@@ -65,8 +69,9 @@ public:
         return a;
     }
     std::string describe() const override {
-        return fmt::format("sinusoid, amplitude {}, frequency {}, phase {} deg, offset {}", components(amplitude_),
-                           components(frequency_), components(phase_), components(offset_));
+        return fmt::format("sinusoid, amplitude {}, frequency {}, phase {} deg, offset {}",
+                           components(amplitude_), components(frequency_), components(phase_),
+                           components(offset_));
     }
 
 private:
@@ -79,7 +84,8 @@ public:
     PolicyLaw(const Dictionary& d, const ControlLawContext& ctx)
         : file_(ctx.caseDir / d.getOr<std::string>("file", "training/policy")),
           sensors_(ctx.mesh, SensorLayout::readFile(CaseDirectory(ctx.caseDir).constant("sensorProperties"))),
-          policy_(rl::readPolicy(file_, static_cast<int>(sensors_.nReadings()), static_cast<int>(ctx.actionScale.size()))),
+          policy_(rl::readPolicy(file_, static_cast<int>(sensors_.nReadings()),
+                                 static_cast<int>(ctx.actionScale.size()))),
           scale_(ctx.actionScale) {
         policy_.lifter.setFrozen(true);
     }
@@ -110,8 +116,12 @@ private:
 ControlLawRegistry& controlLaws() {
     static ControlLawRegistry registry = [] {
         ControlLawRegistry r("controller type");
-        r.add("constant", [](const Dictionary& d, const ControlLawContext& c) { return std::make_unique<ConstantLaw>(d, c); });
-        r.add("sinusoid", [](const Dictionary& d, const ControlLawContext& c) { return std::make_unique<SinusoidLaw>(d, c); });
+        r.add("constant", [](const Dictionary& d, const ControlLawContext& c) {
+            return std::make_unique<ConstantLaw>(d, c);
+        });
+        r.add("sinusoid", [](const Dictionary& d, const ControlLawContext& c) {
+            return std::make_unique<SinusoidLaw>(d, c);
+        });
         r.add("policy", [](const Dictionary& d, const ControlLawContext& c) { return std::make_unique<PolicyLaw>(d, c); });
         return r;
     }();

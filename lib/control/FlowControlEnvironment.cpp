@@ -42,7 +42,8 @@ FlowCaseOptions environmentOptions(const std::filesystem::path& caseDir, const E
 FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& caseDir)
     : FlowControlEnvironment(caseDir, readEnvironmentProperties(caseDir)) {}
 
-FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& caseDir, const EnvironmentSettings& settings,
+FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& caseDir,
+                                               const EnvironmentSettings& settings,
                                                const ActuationSettings& actuation)
     : settings_(settings), actuation_(actuation), case_(caseDir, environmentOptions(caseDir, settings)),
       actuators_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.flow().deltaT())),
@@ -68,7 +69,9 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
     reward_.baselineCd = dfdrl::baselineDrag(history, windowStart, initial_.time);
 }
 
-Eigen::VectorXd FlowControlEnvironment::actionScale() const { return actuation_.maxAmplitudes(); }
+Eigen::VectorXd FlowControlEnvironment::actionScale() const {
+    return actuation_.maxAmplitudes();
+}
 
 ForceCoefficients FlowControlEnvironment::forces() const {
     return computeForceCoefficients(case_.view(), forcePatches_, forceSettings_);
@@ -116,12 +119,13 @@ rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& actio
 }
 
 std::vector<std::string> FlowControlEnvironment::describe() const {
-    std::vector<std::string> lines{fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
-                        settings_.actionsPerEpisode, stepsPerAction_),
-            fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|",
-                        reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time,
-                        reward_.liftWeight),
-            fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings())};
+    std::vector<std::string> lines{
+        fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
+                    settings_.actionsPerEpisode, stepsPerAction_),
+        fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|",
+                    reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time,
+                    reward_.liftWeight),
+        fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings())};
     for (const std::string& line : actuators_.describe())
         lines.push_back(line);
     return lines;

@@ -4,12 +4,13 @@
 //
 //   FlowControlEnvironment env(caseDir);
 //   Eigen::VectorXd s = env.reset();               // the stored developed flow, bit for bit
-//   rl::StepResult r = env.step(a);                // a in [−1, 1]^n: actuator k's amplitude a_k · maxAmplitude_k
+//   rl::StepResult r = env.step(a);                // a in [−1, 1]^n: actuator k at a_k · maxAmplitude_k
 //   // r.observation: the sensor readings at the end of the action period
 //   // r.reward: C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T| over that period (control/Reward.hpp)
 //   // r.info: Cd, Cl, ClSquared, ClAbs (means over the period's time steps), time, and per
-//   //         actuator its amplitude and report at the end (Actuators::addInfo: `amplitude` and
-//   //         `Qstar`, jet1's, for the paper's jets alone; `amplitude_<name>`, `Qstar_<name>`, ... for several)
+//   //         actuator its amplitude and report at the end (Actuators::addInfo: `amplitude`
+//   //         and `Qstar`, jet1's, for the paper's jets alone; `amplitude_<name>`, `Qstar_<name>`,
+//   //         ... for several)
 //   // r.truncated after actionsPerEpisode actions
 //
 // The case is a normal case folder: mesh, fields, a stored uncontrolled state (a time folder
@@ -30,11 +31,11 @@
 #include <filesystem>
 #include <optional>
 
-#include "run/FlowCase.hpp"
 #include "control/Actuators.hpp"
 #include "control/Reward.hpp"
 #include "postProcessing/SensorLayout.hpp"
 #include "rl/Environment.hpp"
+#include "run/FlowCase.hpp"
 
 namespace dfdrl {
 

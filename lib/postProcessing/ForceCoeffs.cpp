@@ -70,8 +70,9 @@ std::vector<std::pair<std::string, const ControlledCondition*>> controlledPatche
     return controlled;
 }
 
-std::vector<std::string> columnNames(const std::vector<std::pair<std::string, const ControlledCondition*>>& controlled,
-                                     const ForceCoeffsSettings& s) {
+std::vector<std::string>
+columnNames(const std::vector<std::pair<std::string, const ControlledCondition*>>& controlled,
+            const ForceCoeffsSettings& s) {
     std::vector<std::string> names{"Time", "Cd", "Cl", "Cd_p", "Cd_v", "Cl_p", "Cl_v"};
     for (const auto& [patch, c] : controlled)
         names.push_back(c->report(s.magUInf, s.lRef).name + "_" + patch);
@@ -85,10 +86,11 @@ ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& set
     : FunctionObject(name), settings_(settings), patchIds_(forcePatchIds(ctx.mesh, settings.patches, name)),
       controlled_(controlledPatches(ctx.U)),
       file_(ctx.outputDir / "coefficient.dat",
-            {"Force coefficients",
-             fmt::format("patches : ({})", fmt::join(settings.patches, " ")),
-             fmt::format("dragDir : ({} {} {})", settings.dragDir.x(), settings.dragDir.y(), settings.dragDir.z()),
-             fmt::format("liftDir : ({} {} {})", settings.liftDir.x(), settings.liftDir.y(), settings.liftDir.z()),
+            {"Force coefficients", fmt::format("patches : ({})", fmt::join(settings.patches, " ")),
+             fmt::format("dragDir : ({} {} {})", settings.dragDir.x(), settings.dragDir.y(),
+                         settings.dragDir.z()),
+             fmt::format("liftDir : ({} {} {})", settings.liftDir.x(), settings.liftDir.y(),
+                         settings.liftDir.z()),
              fmt::format("magUInf : {}", settings.magUInf), fmt::format("lRef    : {}", settings.lRef),
              fmt::format("Aref    : {}", settings.Aref), fmt::format("rho     : {}", settings.rho), ""},
             columnNames(controlled_, settings)) {}

@@ -44,8 +44,8 @@ inline void substituteInFile(const std::filesystem::path& f, const std::string& 
     std::ofstream(f) << text;
 }
 
-/// Makes the cylinder wall of the field file `U` (0/U or a time folder's) a rotatingWallVelocity at rest
-/// about the cylinder's axis, following the signal `omega`: the noSlip wall's flow until an actuator turns it.
+/// Makes the cylinder wall of the field file `U` (0/U or a time folder's) a rotatingWallVelocity at
+/// rest about the cylinder's axis, following the signal `omega`: a noSlip wall until an actuator turns it.
 inline void makeCylinderRotate(const std::filesystem::path& U) {
     substituteInFile(U, "(cylinder\\s*\\{\\s*)type\\s+noSlip;",
                      "$1type rotatingWallVelocity; origin (0.2 0.2 0); axis (0 0 1); omega 0; signal omega;");

@@ -273,8 +273,9 @@ TEST(JetCondition, DocumentedExampleParses) {
 TEST(JetCondition, BadInputNamesFileLineAndKey) {
     const PolyMesh& mesh = gridII();
     const std::string unknownProfile = errorOf([&] {
-        createCondition(mesh, "jet1",
-               patchEntry("jet1", "type syntheticJet;\nprofile tophat;\ncentre (0.2 0.2 0);\nsign 1;\n"));
+        createCondition(
+            mesh, "jet1",
+            patchEntry("jet1", "type syntheticJet;\nprofile tophat;\ncentre (0.2 0.2 0);\nsign 1;\n"));
     });
     EXPECT_TRUE(contains(unknownProfile, "0/U:6:boundaryField.jet1.profile")) << unknownProfile;
     EXPECT_TRUE(contains(unknownProfile, "tophat")) << unknownProfile;
@@ -283,8 +284,8 @@ TEST(JetCondition, BadInputNamesFileLineAndKey) {
     for (const char* sign : {"0.5", "0", "2", "-1.5"}) {
         const std::string badSign = errorOf([&] {
             createCondition(mesh, "jet1",
-                   patchEntry("jet1",
-                              std::string("type syntheticJet;\ncentre (0.2 0.2 0);\nsign ") + sign + ";\n"));
+                            patchEntry("jet1", std::string("type syntheticJet;\ncentre (0.2 0.2 0);\nsign ") +
+                                                   sign + ";\n"));
         });
         EXPECT_TRUE(contains(badSign, "0/U:7:boundaryField.jet1.sign")) << badSign;
         EXPECT_TRUE(contains(badSign, "1 or -1")) << badSign;
@@ -296,17 +297,20 @@ TEST(JetCondition, BadInputNamesFileLineAndKey) {
 
     // Not on a circle about the centre: a wrong centre, and a straight patch (the inlet).
     const std::string offCentre = errorOf([&] {
-        createCondition(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\ncentre (0.25 0.2 0);\nsign 1;\n"));
+        createCondition(mesh, "jet1",
+                        patchEntry("jet1", "type syntheticJet;\ncentre (0.25 0.2 0);\nsign 1;\n"));
     });
     EXPECT_TRUE(contains(offCentre, "0/U:6:boundaryField.jet1.centre")) << offCentre;
     EXPECT_TRUE(contains(offCentre, "not an arc of a circle")) << offCentre;
     const std::string straight = errorOf([&] {
-        createCondition(mesh, "inlet", patchEntry("inlet", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"));
+        createCondition(mesh, "inlet",
+                        patchEntry("inlet", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"));
     });
     EXPECT_TRUE(contains(straight, "'inlet' is not an arc of a circle")) << straight;
 
     const std::string scalar = errorOf([&] {
-        createCondition(mesh, "jet1", patchEntry("jet1", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"), 1);
+        createCondition(mesh, "jet1",
+                        patchEntry("jet1", "type syntheticJet;\ncentre (0.2 0.2 0);\nsign 1;\n"), 1);
     });
     EXPECT_TRUE(contains(scalar, "vector fields only")) << scalar;
 
