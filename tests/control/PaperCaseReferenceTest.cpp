@@ -11,8 +11,10 @@
 // the tutorials give them (`actuation`) and as a list of one actuator (`actuators`).
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <regex>
 
+#include "../BuildFingerprint.hpp"
 #include "PlantCase.hpp"
 #include "control/FlowControlEnvironment.hpp"
 
@@ -67,9 +69,21 @@ RunResult app(const std::string& name, const fs::path& dir, const std::string& o
     return run((binDir / name).string() + " -case " + dir.string() + " " + options);
 }
 
+// The build that measured the numbers below (tests/BuildFingerprint.hpp); another one skips.
+const char* const referenceBuild = "build 12.2.0 avx512f 1 fma 1";
+/// Why this build cannot be held to the reference's bits, or nothing when it is the reference's.
+std::optional<std::string> otherBuild() {
+    if (buildFingerprint() == referenceBuild)
+        return std::nullopt;
+    return fmt::format("the reference was measured by '{}', this is '{}': its last bits need not be this build's",
+                       referenceBuild, buildFingerprint());
+}
+
 } // namespace
 
 TEST(PaperCaseReference, EnvironmentEpisodeIsBitForBitTheSame) {
+    if (const auto why = otherBuild())
+        GTEST_SKIP() << *why;
     for (const bool listForm : forms) {
         SCOPED_TRACE(listForm ? "actuators" : "actuation");
         const fs::path dir = referenceCase("referenceEpisode", listForm);
@@ -107,6 +121,8 @@ TEST(PaperCaseReference, EnvironmentEpisodeIsBitForBitTheSame) {
 }
 
 TEST(PaperCaseReference, OpenLoopRunIsBitForBitTheSame) {
+    if (const auto why = otherBuild())
+        GTEST_SKIP() << *why;
     for (const bool listForm : forms) {
         SCOPED_TRACE(listForm ? "actuators" : "actuation");
         const fs::path dir = referenceCase("referenceSinusoid", listForm);
@@ -125,6 +141,8 @@ TEST(PaperCaseReference, OpenLoopRunIsBitForBitTheSame) {
 }
 
 TEST(PaperCaseReference, ShortTrainingAndItsEvaluationAreTheSame) {
+    if (const auto why = otherBuild())
+        GTEST_SKIP() << *why;
     for (const bool listForm : forms) {
         SCOPED_TRACE(listForm ? "actuators" : "actuation");
         const fs::path dir = referenceCase("referenceTraining", listForm);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../BuildFingerprint.hpp"
 #include "rl/Checkpoint.hpp"
 #include "rl/Pendulum.hpp"
 #include "rl/SacAgent.hpp"
@@ -57,24 +58,6 @@ std::vector<std::string> referenceRun() {
     return lines;
 }
 
-// The numbers are those of one build: the compiler and the host's vector extensions (-march=native,
-// DFDRL_NATIVE) decide the kernels' instructions and fused multiply-adds, and so the last bits.
-std::string buildLine() {
-    constexpr bool avx512 =
-#ifdef __AVX512F__
-        true;
-#else
-        false;
-#endif
-    constexpr bool fma =
-#ifdef __FMA__
-        true;
-#else
-        false;
-#endif
-    return fmt::format("build {} avx512f {} fma {}", __VERSION__, int(avx512), int(fma));
-}
-
 std::vector<std::string> referenceLines() {
     std::ifstream in(fs::path(DFDRL_SOURCE_DIR) / "tests" / "data" / "rl" / "sacPendulumReference.txt");
     std::vector<std::string> lines;
@@ -87,9 +70,9 @@ std::vector<std::string> referenceLines() {
 TEST(SacReference, ReproducesTheReturnsAndTheAgentBytesOfTheReferenceRun) {
     std::vector<std::string> expected = referenceLines();
     if (!expected.empty() && expected.front().rfind("build ", 0) == 0) {
-        if (expected.front() != buildLine())
+        if (expected.front() != test::buildFingerprint())
             GTEST_SKIP() << "the reference was recorded by '" << expected.front() << "', this is '"
-                         << buildLine() << "': its last bits need not be this build's";
+                         << test::buildFingerprint() << "': its last bits need not be this build's";
         expected.erase(expected.begin());
     }
     const std::vector<std::string> actual = referenceRun();
