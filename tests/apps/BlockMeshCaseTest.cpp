@@ -6,8 +6,11 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 #include "AppTestSupport.hpp"
 
@@ -60,6 +63,42 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
     ASSERT_EQ(run((caseDir / "Allclean").string()).status, 0);
     EXPECT_FALSE(fs::exists(runDir));
     EXPECT_FALSE(fs::exists(caseDir / "run.annulus"));
+    if (!HasFailure())
+        fs::remove_all(root);
+}
+
+// The annulus mesh's 2D-2 at the tutorials' Δt 5e-4 against pimpleFoam on the same mesh, extrapolated to
+// Δt → 0 from its runs at 5e-4, 2.5e-4 and 1.25e-4 (first order; docs/validation.md, "pimpleFoam's lift is
+// first order in Δt": C_D,max 3.21421, C_L,max 0.97113, St 0.30085).  Ours at 5e-4 measured 3.21472, 0.96889,
+// 0.30126; the bounds hold it to the agreement documented there.  About 1–2 min.
+TEST(ValidationBlockMeshAnnulus, TwoDTwoAgreesWithPimpleFoamConvergedInTime) {
+    if (run("command -v blockMesh").status != 0)
+        GTEST_SKIP() << "no blockMesh (etc/install-dependencies.sh --openfoam)";
+    const fs::path root = fs::temp_directory_path() / ("dfdrl_blockMeshAnnulus_" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "cases");
+    const fs::path source = fs::path(DFDRL_SOURCE_DIR);
+    const fs::path caseDir = root / "cases/cylinder2D-blockMesh";
+    fs::create_directories(caseDir);
+    for (const char* part : {"Allrun", "makeAnnulusDict.py", "system"})
+        fs::copy(source / "cases/cylinder2D-blockMesh" / part, caseDir / part, fs::copy_options::recursive);
+    fs::copy(source / "cases/blockMesh.sh", root / "cases/blockMesh.sh");
+    fs::create_directory_symlink(source / "tutorials", root / "tutorials");
+
+    const RunResult r = run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() + " -mesh annulus");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::map<std::string, double> summary;
+    std::istringstream in(readFile(caseDir / "run.annulus/postProcessing/forceCoeffs/forceSummary.dat"));
+    for (std::string key, value; in >> key >> value;)
+        if (key[0] != '#')
+            summary[key] = std::atof(value.c_str());
+        else
+            std::getline(in, value);
+    std::printf("annulus, dt 5e-4: Cd,max %.5f  Cl,max %.5f  St %.5f\n", summary["maxCd"], summary["maxCl"],
+                summary["StCrossings"]);
+    EXPECT_NEAR(summary["maxCd"], 3.21421, 0.001 * 3.21421);
+    EXPECT_NEAR(summary["maxCl"], 0.97113, 0.005 * 0.97113);
+    EXPECT_NEAR(summary["StCrossings"], 0.30085, 0.002 * 0.30085);
     if (!HasFailure())
         fs::remove_all(root);
 }
