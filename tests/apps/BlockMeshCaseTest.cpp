@@ -17,13 +17,13 @@
 namespace fs = std::filesystem;
 using namespace dfdrl::test;
 
-TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
-    if (run("command -v blockMesh").status != 0)
-        GTEST_SKIP() << "no blockMesh (etc/install-dependencies.sh --openfoam)";
-    // The scripts find the tutorial at ../../tutorials and blockMesh.sh at ..: the same layout, copied.
-    const fs::path root = fs::temp_directory_path() / ("dfdrl_blockMeshCase_" + std::to_string(::getpid()));
+namespace {
+
+// A copy of cases/cylinder2D-blockMesh under a fresh temporary root, in the layout its scripts expect (the
+// tutorial at ../../tutorials, blockMesh.sh at ..); returns the copied case folder.
+fs::path copyOfCase(const std::string& name) {
+    const fs::path root = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
     fs::remove_all(root);
-    fs::create_directories(root / "cases");
     const fs::path source = fs::path(DFDRL_SOURCE_DIR);
     const fs::path caseDir = root / "cases/cylinder2D-blockMesh";
     fs::create_directories(caseDir);
@@ -32,6 +32,16 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
         fs::copy(source / "cases/cylinder2D-blockMesh" / part, caseDir / part, fs::copy_options::recursive);
     fs::copy(source / "cases/blockMesh.sh", root / "cases/blockMesh.sh");
     fs::create_directory_symlink(source / "tutorials", root / "tutorials");
+    return caseDir;
+}
+
+} // namespace
+
+TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
+    if (run("command -v blockMesh").status != 0)
+        GTEST_SKIP() << "no blockMesh (etc/install-dependencies.sh --openfoam)";
+    const fs::path caseDir = copyOfCase("dfdrl_blockMeshCase");
+    const fs::path root = caseDir.parent_path().parent_path();
 
     const RunResult r = run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() +
                             " -meshOnly -refine 1.5 -rhieChowScale 0.5");
@@ -74,16 +84,8 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
 TEST(ValidationBlockMeshAnnulus, TwoDTwoAgreesWithPimpleFoamConvergedInTime) {
     if (run("command -v blockMesh").status != 0)
         GTEST_SKIP() << "no blockMesh (etc/install-dependencies.sh --openfoam)";
-    const fs::path root = fs::temp_directory_path() / ("dfdrl_blockMeshAnnulus_" + std::to_string(::getpid()));
-    fs::remove_all(root);
-    fs::create_directories(root / "cases");
-    const fs::path source = fs::path(DFDRL_SOURCE_DIR);
-    const fs::path caseDir = root / "cases/cylinder2D-blockMesh";
-    fs::create_directories(caseDir);
-    for (const char* part : {"Allrun", "makeAnnulusDict.py", "system"})
-        fs::copy(source / "cases/cylinder2D-blockMesh" / part, caseDir / part, fs::copy_options::recursive);
-    fs::copy(source / "cases/blockMesh.sh", root / "cases/blockMesh.sh");
-    fs::create_directory_symlink(source / "tutorials", root / "tutorials");
+    const fs::path caseDir = copyOfCase("dfdrl_blockMeshAnnulus");
+    const fs::path root = caseDir.parent_path().parent_path();
 
     const RunResult r = run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() + " -mesh annulus");
     ASSERT_EQ(r.status, 0) << r.output;
