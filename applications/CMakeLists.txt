@@ -1,6 +1,14 @@
+# The RL applications (applications/drl/) link the RL library; the solvers and utilities only the flow
+# library (cylinderFoamDRL loads the RL library when a case names a trained controller).
 function(dfdrl_application name dir)
   add_executable(${name} ${dir}/${name}.cpp)
-  target_link_libraries(${name} PRIVATE dfdrl)
+  get_filename_component(kind ${dir} DIRECTORY)
+  get_filename_component(kind ${kind} NAME)
+  if(kind STREQUAL "drl")
+    target_link_libraries(${name} PRIVATE dfdrlRL)
+  else()
+    target_link_libraries(${name} PRIVATE dfdrl)
+  endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()

@@ -10,7 +10,7 @@ endif()
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/dfdrl)
 pybind11_add_module(_dfdrl src/Module.cpp)
-target_link_libraries(_dfdrl PRIVATE dfdrl)
+target_link_libraries(_dfdrl PRIVATE dfdrlRL)
 set_target_properties(_dfdrl PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${package_dir}
   BUILD_RPATH "$ORIGIN/../../lib"

@@ -16,7 +16,7 @@ foreach(d ${test_dirs})
   endif()
   set(exe test_${group})
   add_executable(${exe} ${sources})
-  target_link_libraries(${exe} PRIVATE dfdrl GTest::gtest GTest::gtest_main)
+  target_link_libraries(${exe} PRIVATE dfdrlRL GTest::gtest GTest::gtest_main)
   target_compile_definitions(${exe} PRIVATE
     DFDRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DFDRL_BINARY_DIR="${PROJECT_BINARY_DIR}"
     DFDRL_CMAKE_COMMAND="${CMAKE_COMMAND}")
@@ -62,7 +62,7 @@ add_python_tests(DfPlot ${CMAKE_CURRENT_SOURCE_DIR}/plots/dfPlotTest.py DfPlotTe
 # the C++ reference its episodes are compared with.
 if(DFDRL_PYTHON)
   add_executable(pythonEnvironmentReference python/reference/EnvironmentReference.cpp)
-  target_link_libraries(pythonEnvironmentReference PRIVATE dfdrl)
+  target_link_libraries(pythonEnvironmentReference PRIVATE dfdrlRL)
   set(module_test ${CMAKE_CURRENT_SOURCE_DIR}/python/moduleTest.py)
   set(module_case ${CMAKE_CURRENT_BINARY_DIR}/python-module-case)
   set(module_env DFDRL_BIN=${CMAKE_BINARY_DIR}/bin DFDRL_CASE=${module_case}
@@ -78,3 +78,9 @@ add_test(NAME layering.moduleDependencies
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/lib
           -DTABLE=${CMAKE_BINARY_DIR}/moduleDependencies.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/checkLayering.cmake)
 set_tests_properties(layering.moduleDependencies PROPERTIES LABELS fast)
+
+# The flow solver links no RL code (the RL library is loaded when a case names a trained controller).
+add_test(NAME layering.flowSolverLinksNoRL
+  COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:cylinderFoamDRL> -DFLOW_LIBRARY=$<TARGET_FILE:dfdrl>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/checkFlowSolverLinks.cmake)
+set_tests_properties(layering.flowSolverLinksNoRL PROPERTIES LABELS fast)

@@ -1,13 +1,13 @@
 #include "control/ControlLaw.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include <fmt/ranges.h>
 
-#include "io/CaseDirectory.hpp"
-#include "postProcessing/SensorLayout.hpp"
-#include "rl/Checkpoint.hpp"
+#include "core/Libraries.hpp"
 
 namespace dfdrl {
 
@@ -78,39 +78,6 @@ private:
     Eigen::VectorXd amplitude_, frequency_, phase_, offset_;
 };
 
-// The deployed agent: sensors → lifted state (frozen statistics) → tanh(μ) → the actuators' amplitudes.
-class PolicyLaw : public ControlLaw {
-public:
-    PolicyLaw(const Dictionary& d, const ControlLawContext& ctx)
-        : file_(ctx.caseDir / d.getOr<std::string>("file", "training/policy")),
-          sensors_(ctx.mesh, SensorLayout::readFile(CaseDirectory(ctx.caseDir).constant("sensorProperties"))),
-          policy_(rl::readPolicy(file_, static_cast<int>(sensors_.nReadings()),
-                                 static_cast<int>(ctx.actionScale.size()))),
-          scale_(ctx.actionScale) {
-        policy_.lifter.setFrozen(true);
-    }
-    Eigen::VectorXd action(const FlowView& flow) override {
-        const Eigen::VectorXd observation = sensors_.sample(flow.p, flow.U);
-        const Eigen::VectorXd state =
-            started_ ? policy_.lifter.push(observation, last_) : policy_.lifter.reset(observation);
-        started_ = true;
-        last_ = policy_.actor.deterministic(state.cast<rl::Real>()).col(0).cast<double>();
-        return scale_.cwiseProduct(last_);
-    }
-    std::string describe() const override {
-        return fmt::format("policy {} ({}; layout {})", file_.string(), policy_.lifter.describe(),
-                           sensors_.layout().name);
-    }
-
-private:
-    std::filesystem::path file_;
-    SensorArray sensors_;
-    rl::Policy policy_;
-    Eigen::VectorXd scale_;
-    bool started_ = false;
-    Eigen::VectorXd last_; // the agent-side action of the last period, in [−1, 1]
-};
-
 } // namespace
 
 ControlLawRegistry& controlLaws() {
@@ -122,10 +89,35 @@ ControlLawRegistry& controlLaws() {
         r.add("sinusoid", [](const Dictionary& d, const ControlLawContext& c) {
             return std::make_unique<SinusoidLaw>(d, c);
         });
-        r.add("policy", [](const Dictionary& d, const ControlLawContext& c) { return std::make_unique<PolicyLaw>(d, c); });
         return r;
     }();
     return registry;
+}
+
+namespace {
+
+/// The laws that live in a library of their own, by name, and that library.
+const std::map<std::string, std::string>& lawLibraries() {
+    static const std::map<std::string, std::string> libraries{{"policy", "dfdrlRL"}};
+    return libraries;
+}
+
+} // namespace
+
+std::vector<std::string> controlLawNames() {
+    std::vector<std::string> names = controlLaws().names();
+    for (const auto& [name, library] : lawLibraries())
+        if (!controlLaws().has(name))
+            names.push_back(name);
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::unique_ptr<ControlLaw> createControlLaw(const std::string& type, const SourceLocation& where,
+                                             const Dictionary& d, const ControlLawContext& context) {
+    if (const auto it = lawLibraries().find(type); it != lawLibraries().end() && !controlLaws().has(type))
+        loadLibrary(it->second, where);
+    return controlLaws().create(type, where, d, context);
 }
 
 } // namespace dfdrl

@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -58,7 +59,14 @@ struct ControlLawContext {
 };
 
 using ControlLawRegistry = Registry<ControlLaw, const Dictionary&, const ControlLawContext&>;
-/// constant, sinusoid, policy (`none` is the absence of a law and is handled by the caller).
+/// The laws registered so far: constant and sinusoid, and those of the libraries loaded (`none` is the
+/// absence of a law and is handled by the caller).
 ControlLawRegistry& controlLaws();
+/// Every law a case may name, loaded or not: controlLaws() and `policy`, which is the RL library's
+/// (drl/PolicyLaw.hpp), so that a flow solver without control links no RL code.
+std::vector<std::string> controlLawNames();
+/// The law called `type` (`where`: its key), loading the library that provides it first if needed.
+std::unique_ptr<ControlLaw> createControlLaw(const std::string& type, const SourceLocation& where,
+                                             const Dictionary& d, const ControlLawContext& context);
 
 } // namespace dfdrl

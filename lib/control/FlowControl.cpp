@@ -9,7 +9,7 @@ std::unique_ptr<FlowControl> FlowControl::read(FlowCase& flowCase) {
     const Dictionary d = Dictionary::readFile(file);
     d.ignore("environment");
     const Dictionary controller = d.subDict("controller");
-    std::vector<std::string> types = controlLaws().names();
+    std::vector<std::string> types = controlLawNames();
     types.insert(types.begin(), "none");
     const std::string type = controller.getChoice("type", types);
     std::unique_ptr<FlowControl> control;
@@ -17,7 +17,7 @@ std::unique_ptr<FlowControl> FlowControl::read(FlowCase& flowCase) {
         const ActuationSettings settings = ActuationSettings::read(d);
         const ControlLawContext context{flowCase.caseDir().root(), flowCase.mesh(), settings.maxAmplitudes()};
         control = std::make_unique<FlowControl>(
-            flowCase, settings, controlLaws().create(type, controller.location("type"), controller, context));
+            flowCase, settings, createControlLaw(type, controller.location("type"), controller, context));
     } else {
         // Uncontrolled: the other settings may stay in the file for the next controlled run.
         for (const std::string& key : controller.keys())

@@ -6,7 +6,7 @@
 //   actuators:  [...]     # a list of them, with
 //   actionInterval: ...   # one interval for all
 //   controller: {...}     # control/ControlLaw.hpp: none | constant | sinusoid | policy
-//   environment: {...}    # read by the RL applications only (control/FlowControlEnvironment.hpp)
+//   environment: {...}    # read by the RL applications only (drl/FlowControlEnvironment.hpp)
 //
 // Actions start at the multiples of actionInterval counted from t = 0, so a restarted run
 // asks the law for the same actions at the same times and continues bit for bit.

@@ -12,7 +12,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "core/Error.hpp"
 #include "core/Version.hpp"
 #include "rl/AgentProperties.hpp"

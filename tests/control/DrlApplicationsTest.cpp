@@ -70,9 +70,10 @@ TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
     EXPECT_EQ(evaluations[1].substr(0, 2), "4\t");
     EXPECT_NE(train.output.find("evaluation after 4 episodes"), std::string::npos) << train.output;
     const std::string diagnostics = readFile(dir / "training/diagnostics.dat");
-    EXPECT_NE(diagnostics.find("# episode\tenvironment\tenvSteps\tupdates\tcriticLoss1\tcriticLoss2\tactorLoss\t"
-                               "meanQ\talpha\tentropy\tcriticGradNorm1\tcriticGradNorm2\tactorGradNorm\n"),
-              std::string::npos)
+    EXPECT_NE(
+        diagnostics.find("# episode\tenvironment\tenvSteps\tupdates\tcriticLoss1\tcriticLoss2\tactorLoss\t"
+                         "meanQ\talpha\tentropy\tcriticGradNorm1\tcriticGradNorm2\tactorGradNorm\n"),
+        std::string::npos)
         << diagnostics;
     EXPECT_GE(curveRows(dir, "diagnostics.dat").size(), 1u) << diagnostics;
     EXPECT_TRUE(fs::exists(dir / "training/checkpoint"));
@@ -110,6 +111,18 @@ TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
     ASSERT_EQ(again.status, 0) << again.output;
     EXPECT_FALSE(fs::exists(out / "4.15"));
     EXPECT_TRUE(fs::exists(out / "4.05/U"));
+
+    // The flow solver runs the same case (controller `policy`) by loading the RL library, which it does
+    // not link, and gives dfEval's forces to the last digit.
+    const fs::path solverRun = dir / "solverRun";
+    fs::create_directories(solverRun);
+    for (const char* part : {"system", "constant", "4"})
+        fs::copy(out / part, solverRun / part, fs::copy_options::recursive);
+    const RunResult solver = app("cylinderFoamDRL", solverRun);
+    ASSERT_EQ(solver.status, 0) << solver.output;
+    EXPECT_NE(solver.output.find("controller  : policy"), std::string::npos) << solver.output;
+    EXPECT_EQ(readFile(solverRun / "postProcessing/forceCoeffs/4/coefficient.dat"),
+              readFile(out / "postProcessing/forceCoeffs/4/coefficient.dat"));
 }
 
 TEST(DrlApplications, KilledTrainingResumesAsIfUninterrupted) {
@@ -117,7 +130,8 @@ TEST(DrlApplications, KilledTrainingResumesAsIfUninterrupted) {
     ASSERT_EQ(app("dfTrain", straight).status, 0);
 
     const fs::path killed = trainingCase("killed", 8);
-    const std::string command = (binDir / "dfTrain").string() + " -case " + killed.string() + " > /dev/null 2>&1 & echo $!";
+    const std::string command =
+        (binDir / "dfTrain").string() + " -case " + killed.string() + " > /dev/null 2>&1 & echo $!";
     const std::string pid = run(command).output;
     // Kill it hard once a checkpoint is on disk (or it finished: then the resume has nothing to do).
     for (int i = 0; i < 600 && !fs::exists(killed / "training/checkpoint"); ++i)
@@ -174,9 +188,11 @@ TEST(DrlApplications, ResumeWithOtherEnvironmentsSensorsOrActuatorsIsRefused) {
     substituteInFile(dir / "constant/agentProperties", "environments: 2", "environments: 1");
     RunResult r = app("dfTrain", dir, "-resume");
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.output.find("agentProperties changed training.environments since the checkpoint"), std::string::npos)
+    EXPECT_NE(r.output.find("agentProperties changed training.environments since the checkpoint"),
+              std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find("it was 'environments 2', it is 'environments 1'"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("it was 'environments 2', it is 'environments 1'"), std::string::npos)
+        << r.output;
 
     substituteInFile(dir / "constant/agentProperties", "environments: 1", "environments: 2");
     substituteInFile(dir / "constant/sensorProperties", "theta: 150", "theta: 151");
@@ -191,11 +207,13 @@ TEST(DrlApplications, ResumeWithOtherEnvironmentsSensorsOrActuatorsIsRefused) {
     substituteInFile(dir / "constant/controlProperties", "smoothing: 0.1 ", "smoothing: 0.2 ");
     r = app("dfTrain", dir, "-resume");
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.output.find("controlProperties changed the actuators since the checkpoint"), std::string::npos)
-        << r.output;
-    EXPECT_NE(r.output.find("it was 'actuator jet signal jet maxAmplitude 1.5 smoothing 0.1', it is 'actuator jet "
-                            "signal jet maxAmplitude 1.5 smoothing 0.2'"),
+    EXPECT_NE(r.output.find("controlProperties changed the actuators since the checkpoint"),
               std::string::npos)
+        << r.output;
+    EXPECT_NE(
+        r.output.find("it was 'actuator jet signal jet maxAmplitude 1.5 smoothing 0.1', it is 'actuator jet "
+                      "signal jet maxAmplitude 1.5 smoothing 0.2'"),
+        std::string::npos)
         << r.output;
 }
 

@@ -8,7 +8,7 @@
 
 #include "../ErrorMessage.hpp"
 #include "PlantCase.hpp"
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "postProcessing/ForceHistory.hpp"
 
 using namespace dfdrl;

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "control/DrlTraining.hpp"
+#include "drl/DrlTraining.hpp"
 
 using namespace dfdrl;
 namespace fs = std::filesystem;

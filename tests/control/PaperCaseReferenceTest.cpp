@@ -16,7 +16,7 @@
 
 #include "../BuildFingerprint.hpp"
 #include "PlantCase.hpp"
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 
 using namespace dfdrl;
 using namespace dfdrl::test;

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "PlantCase.hpp"
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "postProcessing/ForceHistory.hpp"
 #include "rl/Checkpoint.hpp"
 

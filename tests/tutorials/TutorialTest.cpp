@@ -10,7 +10,7 @@
 #include <set>
 
 #include "../control/PlantCase.hpp"
-#include "control/DrlTraining.hpp"
+#include "drl/DrlTraining.hpp"
 
 namespace fs = std::filesystem;
 using namespace dfdrl::test;

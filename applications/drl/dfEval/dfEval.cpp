@@ -3,14 +3,14 @@
 //
 //   dfEval [-case DIR] [-policy FILE] [-actions N] [-writeInterval T] [-output DIR] [-from T]
 //
-// Builds the evaluation case (default DIR/evaluation: lib/control/PolicyEvaluation.hpp), runs it
+// Builds the evaluation case (default DIR/evaluation: lib/drl/PolicyEvaluation.hpp), runs it
 // like cylinderFoamDRL with the policy as controller (forces with Q*, probes, sensors, fields
 // every writeInterval), then writes postProcessing/forceCoeffs/summary.dat and spectrum/psd.dat
 // there and prints mean C_D, the drag reduction against the stored uncontrolled run, std C_L,
 // C_L rms and St, next to the same figures of the uncontrolled flow.
 #include "run/FlowCase.hpp"
 #include "control/FlowControl.hpp"
-#include "control/PolicyEvaluation.hpp"
+#include "drl/PolicyEvaluation.hpp"
 #include "control/Reward.hpp"
 #include "core/Application.hpp"
 #include "core/Log.hpp"

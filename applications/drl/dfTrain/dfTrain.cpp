@@ -6,8 +6,8 @@
 // Reads constant/agentProperties (the agent), constant/sensorProperties (what it sees) and
 // constant/controlProperties (jets, episodes, reward), runs `environments` copies of the flow
 // side by side from the stored uncontrolled state, and writes training/learningCurve.dat,
-// training/checkpoint and training/policy (lib/control/DrlTraining.hpp, docs/training.md).
-#include "control/DrlTraining.hpp"
+// training/checkpoint and training/policy (lib/drl/DrlTraining.hpp, docs/training.md).
+#include "drl/DrlTraining.hpp"
 #include "core/Application.hpp"
 #include "core/Log.hpp"
 #include "core/Timer.hpp"

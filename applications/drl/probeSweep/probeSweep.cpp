@@ -7,12 +7,12 @@
 //   probeSweep [-case DIR] -collect        sweep/summary.dat from the entries' results/ folders
 //
 // Sub-cases in DIR/sweep/<entry>/ share the parent's mesh and stored state; a re-run skips the
-// finished entries and resumes the interrupted ones (lib/control/ProbeSweep.hpp, docs/training.md).
+// finished entries and resumes the interrupted ones (lib/drl/ProbeSweep.hpp, docs/training.md).
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
 
-#include "control/ProbeSweep.hpp"
+#include "drl/ProbeSweep.hpp"
 #include "core/Application.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"

@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <string>
 
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "rl/AgentProperties.hpp"
 #include "rl/Checkpoint.hpp"
 

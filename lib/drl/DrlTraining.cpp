@@ -1,4 +1,4 @@
-#include "control/DrlTraining.hpp"
+#include "drl/DrlTraining.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 
 #include <cmath>
 

@@ -28,7 +28,7 @@
 #include <optional>
 #include <vector>
 
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "rl/AgentProperties.hpp"
 #include "rl/StateLifter.hpp"
 #include "rl/Training.hpp"

@@ -1,4 +1,4 @@
-#include "control/ProbeSweep.hpp"
+#include "drl/ProbeSweep.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -15,8 +15,8 @@
 #include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
-#include "control/DrlTraining.hpp"
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/DrlTraining.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "core/Log.hpp"
 #include "core/Timer.hpp"
 #include "core/Version.hpp"

@@ -1,4 +1,4 @@
-#include "control/PolicyEvaluation.hpp"
+#include "drl/PolicyEvaluation.hpp"
 
 #include <fstream>
 

@@ -9,7 +9,7 @@
 //   <output>/<initialTime>/       the stored state
 #include <filesystem>
 
-#include "control/FlowControlEnvironment.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 
 namespace dfdrl {
 
