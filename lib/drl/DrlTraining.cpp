@@ -118,28 +118,32 @@ DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume)
     const long done = resume ? agent_->counters().episodes : 0;
     // Rows after the checkpoint are run again: keep the others (episodes count from 1, and an evaluation
     // after n episodes has n in its first column).
-    wallOffset_ = startTable(curve_, "learningCurve.dat", curveHeader, done + 1, 10).value_or(0.0);
+    const auto curve = startTable(curve_, "learningCurve.dat", curveHeader, done + 1, 10);
+    wallOffset_ = curve.empty() ? 0.0 : curve.back().back();
     startTable(diagnostics_, "diagnostics.dat", diagnosticsHeader(*agent_), done + 1,
                4 + agent_->diagnosticNames().size());
-    startTable(evaluation_, "evaluation.dat", evaluationHeader, done + 1, 9);
+    for (const std::vector<double>& row :
+         startTable(evaluation_, "evaluation.dat", evaluationHeader, done + 1, 9))
+        bestReturn_ = std::max(bestReturn_.value_or(row[2]), row[2]);
 }
 
-std::optional<double> DrlTraining::startTable(std::ofstream& out, const std::string& name, const std::string& header,
-                                              long before, std::size_t columns) const {
+std::vector<std::vector<double>> DrlTraining::startTable(std::ofstream& out, const std::string& name,
+                                                         const std::string& header, long before,
+                                                         std::size_t columns) const {
     const std::filesystem::path file = output_ / name;
     std::string kept = header;
-    std::optional<double> lastValue;
+    std::vector<std::vector<double>> keptRows;
     const LearningCurve table = readLearningCurve(file, columns);
     for (std::size_t i = 0; i < table.rows.size(); ++i)
         if (static_cast<long>(table.rows[i][0]) < before) {
             kept += table.lines[i] + "\n";
-            lastValue = table.rows[i].back();
+            keptRows.push_back(table.rows[i]);
         }
     writeFileAtomically(file, kept);
     out.open(file, std::ios::app);
     if (!out)
         throw IOError(fmt::format("cannot write '{}'", file.string()));
-    return lastValue;
+    return keptRows;
 }
 
 std::vector<std::string> DrlTraining::describe() const {
@@ -231,10 +235,14 @@ void DrlTraining::checkSetupForResume() const {
 void DrlTraining::writeCheckpointAndPolicy() const {
     writeFileAtomically(output_ / "checkpoint.setup", setupRecord());
     rl::writeCheckpoint(output_ / "checkpoint", *agent_, *lifter_);
+    writePolicy("policy");
+}
+
+void DrlTraining::writePolicy(const std::string& name) const {
     rl::StateLifter frozen = *lifter_;
     frozen.setFrozen(true);
     frozen.setStreams(1);
-    rl::writePolicy(output_ / "policy", agent_->actor(), frozen);
+    rl::writePolicy(output_ / name, agent_->actor(), frozen);
 }
 
 void DrlTraining::record(const rl::EpisodeSummary& e) {
@@ -290,9 +298,17 @@ void DrlTraining::evaluate() {
     evaluation_.flush();
     if (!evaluation_)
         throw IOError(systemError(output_ / "evaluation.dat", "write failed"));
+    // The best deterministic policy so far is kept (as Stable-Baselines3's EvalCallback keeps best_model):
+    // a training's last policy need not be its best.
+    const bool best = !bestReturn_ || ret > *bestReturn_;
+    if (best) {
+        bestReturn_ = ret;
+        writePolicy("policy.best");
+    }
     log::info("evaluation after {} episodes ({} deterministic): return {:+8.3f}  Cd {:.4f} (drag {:+.1f} %)  "
-              "std Cl {:.3f}",
-              c.episodes, episodes.size(), ret, mean.cd, -mean.dragReduction, mean.stdCl);
+              "std Cl {:.3f}{}",
+              c.episodes, episodes.size(), ret, mean.cd, -mean.dragReduction, mean.stdCl,
+              best ? "  (best so far: policy.best)" : "");
 }
 
 long DrlTraining::run() {

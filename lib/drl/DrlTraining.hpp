@@ -12,6 +12,7 @@
 //                       lifter statistics, written atomically every checkpointInterval episodes
 //                       and at the end (rl/Checkpoint.hpp)
 //   policy              the actor and the lifter: what dfEval and cylinderFoamDRL run
+//   policy.best         the same, written at the evaluation with the highest return so far
 //   diagnostics.dat     per episode that updated the agent: the means of the agent's diagnostics (for SAC
 //                       critic and actor losses, mean Q, alpha, entropy, gradient norms; docs/rl.md)
 //   evaluation.dat      every evaluationInterval episodes, evaluationEpisodes deterministic episodes
@@ -73,9 +74,12 @@ private:
     std::string setupRecord() const;
     void checkSetupForResume() const;
     /// Opens training/<name> for appending, after `header` and the rows whose first column is below `before`
-    /// (none if the file is new); returns the last kept row's last value.
-    std::optional<double> startTable(std::ofstream& out, const std::string& name, const std::string& header,
-                                     long before, std::size_t columns) const;
+    /// (none if the file is new); returns the kept rows.
+    std::vector<std::vector<double>> startTable(std::ofstream& out, const std::string& name,
+                                                const std::string& header, long before,
+                                                std::size_t columns) const;
+    /// training/<name>: the actor and the frozen lifter.
+    void writePolicy(const std::string& name) const;
     void record(const rl::EpisodeSummary& episode);
     /// The deterministic evaluation: a row of evaluation.dat.
     void evaluate();
@@ -87,6 +91,7 @@ private:
     std::unique_ptr<rl::StateLifter> lifter_;
     std::ofstream curve_, diagnostics_, evaluation_;
     double wallOffset_ = 0.0; // wall time of the run before a resume
+    std::optional<double> bestReturn_; // of the deterministic evaluations so far (policy.best's)
     double wallStart_ = 0.0;
     TrainingThroughput throughput_;
     long firstEpisode_ = 0; // the agent's episodes when this run started

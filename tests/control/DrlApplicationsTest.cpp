@@ -78,6 +78,14 @@ TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
     EXPECT_GE(curveRows(dir, "diagnostics.dat").size(), 1u) << diagnostics;
     EXPECT_TRUE(fs::exists(dir / "training/checkpoint"));
     EXPECT_TRUE(fs::exists(dir / "training/policy"));
+    // policy.best is the policy of the evaluation with the higher return: the last one (written with the
+    // final checkpoint's policy) if episode 4's is higher, else episode 2's, which the final policy is not.
+    const double return2 = std::stod(evaluations[0].substr(evaluations[0].find('\t', 2) + 1));
+    const double return4 = std::stod(evaluations[1].substr(evaluations[1].find('\t', 2) + 1));
+    ASSERT_TRUE(fs::exists(dir / "training/policy.best"));
+    EXPECT_EQ(readFile(dir / "training/policy.best") == readFile(dir / "training/policy"), return4 > return2)
+        << return2 << " " << return4;
+    EXPECT_NE(train.output.find("(best so far: policy.best)"), std::string::npos) << train.output;
     // The training wrote nothing into the case's own outputs.
     EXPECT_FALSE(fs::exists(dir / "postProcessing/forceCoeffs/4"));
 
@@ -145,6 +153,7 @@ TEST(DrlApplications, KilledTrainingResumesAsIfUninterrupted) {
     EXPECT_EQ(curveRows(killed, "evaluation.dat"), curveRows(straight, "evaluation.dat"));
     EXPECT_EQ(curveRows(killed, "evaluation.dat").size(), 4u); // after episodes 2, 4, 6 and 8
     EXPECT_EQ(readFile(killed / "training/diagnostics.dat"), readFile(straight / "training/diagnostics.dat"));
+    EXPECT_EQ(readFile(killed / "training/policy.best"), readFile(straight / "training/policy.best"));
 }
 
 TEST(DrlApplications, BadInputIsAClearError) {
