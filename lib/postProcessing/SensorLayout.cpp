@@ -1,6 +1,8 @@
 #include "postProcessing/SensorLayout.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/TextMatch.hpp"
 #include "mesh/Azimuth.hpp"
@@ -26,10 +28,41 @@ Sensor surfaceSensor(const std::string& name, double theta, const CylinderGeomet
             SensorQuantity::p, theta};
 }
 
+SensorLayout readPatchProbes(const Dictionary& d) {
+    std::vector<std::string> patches = d.get<std::vector<std::string>>("patches");
+    if (patches.empty())
+        throw d.error("patches", "the list of wall patches is empty");
+    const std::vector<Vector> points = d.get<std::vector<Vector>>("points");
+    if (points.empty())
+        throw d.error("points", "the list of sensor points is empty");
+    const std::vector<std::string> names = d.getOr<std::vector<std::string>>("names", {});
+    if (d.has("names")) {
+        if (names.size() != points.size())
+            throw d.error("names", fmt::format("{} names for {} points: give one per point, or none for "
+                                               "patch0, patch1, …",
+                                               names.size(), points.size()));
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            // a name heads the column p_<name> of tab-separated files
+            if (names[i].empty() || names[i].find_first_of(" \t\n") != std::string::npos)
+                throw d.error("names", fmt::format("name {} ('{}') is empty or holds a space", i, names[i]));
+            for (std::size_t j = 0; j < i; ++j)
+                if (names[j] == names[i])
+                    throw d.error("names", fmt::format("the name '{}' is given twice (points {} and {})",
+                                                       names[i], j, i));
+        }
+    }
+    SensorLayout layout = patchProbeLayout(points, std::move(patches), names);
+    layout.positionsSource = d.location("points");
+    layout.patchesSource = d.location("patches");
+    return layout;
+}
+
 } // namespace
 
 SensorLayout SensorLayout::read(const Dictionary& d) {
-    const std::string name = d.getChoice("layout", {"L_I", "L_II", "L_III", "points"});
+    const std::string name = d.getChoice("layout", {"L_I", "L_II", "L_III", "points", "patchProbes"});
+    if (name == "patchProbes")
+        return readPatchProbes(d);
     if (name == "points") {
         const std::vector<Vector> points = d.get<std::vector<Vector>>("points");
         if (points.empty())
@@ -140,15 +173,43 @@ SensorLayout pointLayout(std::vector<Vector> points, SensorQuantity quantity) {
     return layout;
 }
 
+SensorLayout patchProbeLayout(const std::vector<Vector>& points, std::vector<std::string> patches,
+                              const std::vector<std::string>& names) {
+    DFDRL_ASSERT(!patches.empty() && (names.empty() || names.size() == points.size()));
+    SensorLayout layout;
+    layout.name = "patchProbes";
+    layout.patches = std::move(patches);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        layout.sensors.push_back({names.empty() ? fmt::format("patch{}", i) : names[i], points[i],
+                                  SensorKind::surface, SensorQuantity::p});
+    return layout;
+}
+
 std::string describe(const Sensor& s) {
     std::string text = fmt::format("{} ({:g} {:g} {:g}) {} {}", s.name, s.position.x(), s.position.y(),
                                    s.position.z(), toString(s.kind), toString(s.quantity));
-    if (s.kind == SensorKind::surface)
+    if (std::isfinite(s.theta))
         text += fmt::format(" theta {:g}", s.theta);
+    else if (!s.patch.empty())
+        text += fmt::format(" patch {}", s.patch);
     return text;
 }
 
 namespace {
+
+/// The patch `name`, or an InputError at `source` listing the mesh's patches.
+const Patch& meshPatch(const PolyMesh& mesh, const std::string& name, const SourceLocation& source) {
+    const Label id = mesh.findPatch(name);
+    if (id >= 0)
+        return mesh.patches()[id];
+    std::vector<std::string> patchNames;
+    for (const Patch& patch : mesh.patches())
+        patchNames.push_back(patch.name);
+    const std::string close = closestMatch(name, patchNames);
+    throw InputError(source, fmt::format("the mesh has no patch '{}'{}; its patches are: {}", name,
+                                         close.empty() ? "" : fmt::format(" (did you mean '{}'?)", close),
+                                         fmt::join(patchNames, ", ")));
+}
 
 struct WallFace {
     double theta; // paper azimuth of the face centre [deg]
@@ -159,22 +220,12 @@ struct WallFace {
 std::vector<WallFace> wallFaces(const PolyMesh& mesh, const SensorLayout& layout) {
     const CylinderGeometry& cylinder = layout.cylinder;
     if (mesh.nSolutionDimensions() != 2)
-        throw InputError(layout.positionsSource, "surface sensors need a 2D mesh (one cell thick)");
-    std::vector<std::string> patchNames;
-    for (const Patch& patch : mesh.patches())
-        patchNames.push_back(patch.name);
-
+        throw InputError(layout.positionsSource,
+                         "surface sensors on the circle need a 2D mesh (one cell thick); patchProbes "
+                         "place them on any mesh");
     std::vector<WallFace> faces;
     for (const std::string& name : cylinder.wallPatches) {
-        const Label id = mesh.findPatch(name);
-        if (id < 0) {
-            const std::string close = closestMatch(name, patchNames);
-            throw InputError(layout.wallPatchesSource,
-                             fmt::format("the mesh has no patch '{}'{}; its patches are: {}", name,
-                                         close.empty() ? "" : fmt::format(" (did you mean '{}'?)", close),
-                                         fmt::join(patchNames, ", ")));
-        }
-        const Patch& patch = mesh.patches()[id];
+        const Patch& patch = meshPatch(mesh, name, layout.wallPatchesSource);
         for (Label f = patch.start; f < patch.end(); ++f) {
             const Vector& x = mesh.faceCentres()[f];
             // a polygonal wall's face centres lie just inside the circle; far off means a wrong frame
@@ -195,6 +246,100 @@ std::vector<WallFace> wallFaces(const PolyMesh& mesh, const SensorLayout& layout
     return faces;
 }
 
+/// The point of triangle abc nearest to x (Ericson, Real-Time Collision Detection, §5.1.5): by
+/// the Voronoi region of the triangle's vertices, edges or interior that x lies in.
+Vector nearestOnTriangle(const Vector& x, const Vector& a, const Vector& b, const Vector& c) {
+    const Vector ab = b - a, ac = c - a;
+    const double d1 = ab.dot(x - a), d2 = ac.dot(x - a);
+    if (d1 <= 0.0 && d2 <= 0.0)
+        return a;
+    const double d3 = ab.dot(x - b), d4 = ac.dot(x - b);
+    if (d3 >= 0.0 && d4 <= d3)
+        return b;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+        return a + d1 / (d1 - d3) * ab;
+    const double d5 = ab.dot(x - c), d6 = ac.dot(x - c);
+    if (d6 >= 0.0 && d5 <= d6)
+        return c;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+        return a + d2 / (d2 - d6) * ac;
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+    const double denom = 1.0 / (va + vb + vc);
+    return a + vb * denom * ab + vc * denom * ac;
+}
+
+struct WallPoint {
+    Label face = -1;
+    std::size_t patch = 0; // index into the layout's patches
+    Vector point;          // on the face
+    double distance = std::numeric_limits<double>::infinity();
+};
+
+/// The faces of the layout's `patches`, checked: each exists, is a wall and has faces.
+std::vector<std::pair<Label, std::size_t>> patchFaces(const PolyMesh& mesh, const SensorLayout& layout) {
+    std::vector<std::pair<Label, std::size_t>> faces; // (face, patch index)
+    for (std::size_t k = 0; k < layout.patches.size(); ++k) {
+        const Patch& patch = meshPatch(mesh, layout.patches[k], layout.patchesSource);
+        if (patch.type != "wall") {
+            std::vector<std::string> walls;
+            for (const Patch& p : mesh.patches())
+                if (p.type == "wall")
+                    walls.push_back(p.name);
+            throw InputError(layout.patchesSource,
+                             fmt::format("the patch '{}' is of type {}, not wall: surface sensors lie on "
+                                         "walls; {}",
+                                         patch.name, patch.type,
+                                         walls.empty()
+                                             ? "the mesh has no wall patch"
+                                             : fmt::format("its walls are: {}", fmt::join(walls, ", "))));
+        }
+        if (patch.size == 0)
+            throw InputError(layout.patchesSource,
+                             fmt::format("the wall patch '{}' has no faces", patch.name));
+        for (Label f = patch.start; f < patch.end(); ++f)
+            faces.emplace_back(f, k);
+    }
+    return faces;
+}
+
+/// The point of the faces nearest to x.  Directions the mesh does not resolve (z in 2D) are left
+/// out: x is moved to each face centre's plane in them, so a 2D sensor may be given at any z.
+WallPoint nearestWallPoint(const PolyMesh& mesh, const std::vector<std::pair<Label, std::size_t>>& faces,
+                           const Vector& x) {
+    const Vector solved = mesh.solutionDirections().cast<double>();
+    const auto& X = mesh.points();
+    WallPoint best;
+    for (const auto& [f, k] : faces) {
+        const Vector& centre = mesh.faceCentres()[f];
+        const Vector q = solved.cwiseProduct(x) + (Vector::Ones() - solved).cwiseProduct(centre);
+        const auto face = mesh.faces()[f];
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            // the face's triangles about its centre, as PolyMesh measures it
+            const Vector y = nearestOnTriangle(q, centre, X[face[i]], X[face[(i + 1) % face.size()]]);
+            const double d = (y - q).norm();
+            if (d < best.distance)
+                best = {f, k, y, d};
+        }
+    }
+    return best;
+}
+
+/// The largest distance between two vertices of face f, in the directions the mesh resolves.
+double faceSize(const PolyMesh& mesh, Label f) {
+    const Vector solved = mesh.solutionDirections().cast<double>();
+    const auto face = mesh.faces()[f];
+    double size = 0.0;
+    for (std::size_t i = 0; i < face.size(); ++i)
+        for (std::size_t j = i + 1; j < face.size(); ++j)
+            size =
+                std::max(size, solved.cwiseProduct(mesh.points()[face[i]] - mesh.points()[face[j]]).norm());
+    return size;
+}
+
 } // namespace
 
 SensorArray::SensorArray(const PolyMesh& mesh, SensorLayout layout)
@@ -204,13 +349,15 @@ SensorArray::SensorArray(const PolyMesh& mesh, SensorLayout layout)
 
     std::vector<Vector> fieldPoints;
     std::vector<std::size_t> fieldSensors;
-    bool anySurface = false;
+    bool anyOnCircle = false, anyOnPatches = false;
     for (std::size_t i = 0; i < sensors.size(); ++i) {
         if (sensors[i].kind == SensorKind::field) {
             fieldPoints.push_back(sensors[i].position);
             fieldSensors.push_back(i);
+        } else if (std::isfinite(sensors[i].theta)) {
+            anyOnCircle = true;
         } else {
-            anySurface = true;
+            anyOnPatches = true;
         }
     }
     if (!fieldPoints.empty()) {
@@ -221,11 +368,11 @@ SensorArray::SensorArray(const PolyMesh& mesh, SensorLayout layout)
         }
     }
 
-    if (anySurface) {
+    if (anyOnCircle) {
         const std::vector<WallFace> faces = wallFaces(mesh, layout_);
         const auto byTheta = [](double theta, const WallFace& f) { return theta < f.theta; };
         for (std::size_t i = 0; i < sensors.size(); ++i) {
-            if (sensors[i].kind != SensorKind::surface)
+            if (sensors[i].kind != SensorKind::surface || !std::isfinite(sensors[i].theta))
                 continue;
             // the faces A, B with θ_A ≤ θ < θ_B, cyclically
             const double theta = sensors[i].theta;
@@ -238,6 +385,35 @@ SensorArray::SensorArray(const PolyMesh& mesh, SensorLayout layout)
                 PointStencil::blend(PointStencil::extrapolation(mesh, cellA, sensors[i].position),
                                     PointStencil::extrapolation(mesh, cellB, sensors[i].position), t);
             cells_[i] = {cellA, cellB};
+        }
+    }
+
+    if (anyOnPatches) {
+        const std::vector<std::pair<Label, std::size_t>> faces = patchFaces(mesh, layout_);
+        const Vector solved = mesh.solutionDirections().cast<double>();
+        for (std::size_t i = 0; i < sensors.size(); ++i) {
+            Sensor& s = layout_.sensors[i];
+            if (s.kind != SensorKind::surface || std::isfinite(s.theta))
+                continue;
+            const WallPoint w = nearestWallPoint(mesh, faces, s.position);
+            // the sensor reads at the nearest point, keeping the given coordinates the mesh does not resolve
+            const Vector foot =
+                solved.cwiseProduct(w.point) + (Vector::Ones() - solved).cwiseProduct(s.position);
+            const double size = faceSize(mesh, w.face);
+            if (w.distance > size)
+                throw InputError(
+                    layout_.positionsSource,
+                    fmt::format("point {} ({:g} {:g} {:g}) is {:.3g} from the patches [{}] (nearest: ({:.4g} "
+                                "{:.4g} {:.4g}) on face {} of '{}'), more than that face's size {:.3g}: a "
+                                "sensor must lie on the patches",
+                                i, s.position.x(), s.position.y(), s.position.z(), w.distance,
+                                fmt::join(layout_.patches, ", "), foot.x(), foot.y(), foot.z(), w.face,
+                                layout_.patches[w.patch], size));
+            s.position = foot;
+            s.patch = layout_.patches[w.patch];
+            const Label cell = mesh.owner()[w.face];
+            stencils_[i] = PointStencil::extrapolation(mesh, cell, s.position);
+            cells_[i] = {cell};
         }
     }
 

@@ -1,11 +1,13 @@
 // Sensor layouts (postProcessing/SensorLayout.hpp): positions of L_I, L_II^N and L_III^θ against
 // the paper's and the peers' rules, exact readings for linear fields (surface sensors at any
-// azimuth, across the jets and the 0°/360° wrap; field sensors), sampling from several threads,
-// every bad input named by file, line and key, and the `sensors` function object's output.
+// azimuth, across the jets and the 0°/360° wrap; field sensors; patch probes on 2D and 3D meshes),
+// patch probes against L_III, sampling from several threads, every bad input named by file, line
+// and key, and the `sensors` function object's output.
 #include <gtest/gtest.h>
 
 #include "../ErrorMessage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,11 +17,13 @@
 
 #include "FieldTestSupport.hpp"
 #include "mesh/Azimuth.hpp"
+#include "mesh/BoxMesh.hpp"
 #include "postProcessing/SensorLayout.hpp"
 
 using namespace dfdrl;
-using dfdrl::test::errorOf;
 using dfdrl::test::coarseCylinderMesh;
+using dfdrl::test::contains;
+using dfdrl::test::errorOf;
 using dfdrl::test::sampledField;
 namespace fs = std::filesystem;
 
@@ -424,5 +428,278 @@ TEST(SensorsFunctionObject, MissingSensorPropertiesIsAnError) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("constant/sensorProperties"), std::string::npos) << e.what();
     }
+    fs::remove_all(caseDir);
+}
+
+// ---- patchProbes: surface sensors on any wall patch ----
+
+namespace {
+
+double linearPressure3(const Vector& x) {
+    return 1.0 + 2.0 * x.x() - 3.0 * x.y() + 4.0 * x.z();
+}
+
+VolField linearP3(const PolyMesh& mesh) {
+    return sampledField(mesh, "p", 1,
+                        [](const Vector& x) { return Eigen::RowVectorXd::Constant(1, linearPressure3(x)); });
+}
+
+/// A box of 5 × 4 × 3 hexahedra with skewed interior points, sheared by x' = x + 0.3 y + 0.2 z so
+/// that its walls left (x = 0 before) and right are planes tilted to every axis.
+const PolyMesh& shearedBox() {
+    static const PolyMesh mesh = [] {
+        BoxMeshSettings s;
+        s.max = Vector(1.0, 0.8, 0.6);
+        s.nx = 5, s.ny = 4, s.nz = 3;
+        s.twoD = false;
+        s.distortion = 0.05;
+        s.xPatchType = "wall";
+        const PolyMesh box = buildBoxMesh(s);
+        std::vector<Vector> points = box.points();
+        for (Vector& x : points)
+            x.x() += 0.3 * x.y() + 0.2 * x.z();
+        return PolyMesh(points, box.faces(), box.owner(), box.neighbour(), box.patches());
+    }();
+    return mesh;
+}
+
+Vector sheared(const Vector& x) {
+    return {x.x() + 0.3 * x.y() + 0.2 * x.z(), x.y(), x.z()};
+}
+
+} // namespace
+
+TEST(SensorLayout, ReadsPatchProbes) {
+    const SensorLayout named = layoutFromText("layout: patchProbes\npatches: [cylinderTop, cylinderBottom]\n"
+                                              "points: [[0.5, 0.75, 0.5], [0.5, -0.75, 0.5]]\n"
+                                              "names: [topRear, bottomRear]\n");
+    EXPECT_EQ(named.name, "patchProbes");
+    EXPECT_EQ(named.patches, (std::vector<std::string>{"cylinderTop", "cylinderBottom"}));
+    EXPECT_EQ(named.patchesSource.line, 2);
+    EXPECT_EQ(named.positionsSource.line, 3);
+    ASSERT_EQ(named.sensors.size(), 2u);
+    EXPECT_EQ(named.sensors[1].name, "bottomRear");
+    EXPECT_EQ(named.sensors[1].position, Vector(0.5, -0.75, 0.5));
+    EXPECT_EQ(named.sensors[1].kind, SensorKind::surface);
+    EXPECT_EQ(named.sensors[1].quantity, SensorQuantity::p);
+    EXPECT_TRUE(std::isnan(named.sensors[1].theta));
+    EXPECT_EQ(named.sensors[1].patch, ""); // found in the mesh
+
+    const SensorLayout unnamed = layoutFromText(
+        "layout: patchProbes\npatches: [cylinder]\npoints: [[0.15, 0.2, 0], [0.25, 0.2, 0]]\n");
+    ASSERT_EQ(unnamed.sensors.size(), 2u);
+    EXPECT_EQ(unnamed.sensors[0].name, "patch0");
+    EXPECT_EQ(unnamed.sensors[1].name, "patch1");
+}
+
+TEST(SensorArray, PatchProbesAreExactForALinearFieldIn2D) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const VolField p = linearP(mesh);
+    const VolField U = linearU(mesh);
+    // On the circle (faces lie just inside it), off it by a tenth of a face either way, at any z (the
+    // mesh is 2D), and on the channel's top and bottom walls.
+    std::vector<Vector> points;
+    for (double theta : {0.0, 30.0, 84.0, 150.0, 180.0, 240.0, 300.0, 359.0})
+        points.push_back(pointAtPaperAzimuth(centre, R, theta));
+    points.push_back(pointAtPaperAzimuth(centre, R + 3e-4, 45.0));
+    points.push_back(pointAtPaperAzimuth(centre, R - 3e-4, 200.0));
+    points.push_back(Vector(0.21, 0.25, 0.7));
+    points.push_back(Vector(1.0, 0.41, 0.0));
+    points.push_back(Vector(0.6, -0.001, 0.005));
+    const SensorArray sensors(mesh, patchProbeLayout(points, {"cylinder", "walls"}));
+    const Eigen::VectorXd s = sensors.sample(p, U);
+    ASSERT_EQ(s.size(), static_cast<Eigen::Index>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Sensor& located = sensors.sensors()[i];
+        EXPECT_NEAR(s[i], linearPressure(located.position), 1e-12) << i;
+        EXPECT_EQ(located.position.z(), points[i].z()) << i; // the direction a 2D mesh does not resolve
+        ASSERT_EQ(sensors.cellsOf(i).size(), 1u);
+        const Label cell = sensors.cellsOf(i)[0];
+        const bool onChannelWall = i + 2 >= points.size();
+        EXPECT_EQ(located.patch, onChannelWall ? "walls" : "cylinder") << i;
+        if (onChannelWall) {
+            EXPECT_NEAR(located.position.y(), points[i].y() > 0.2 ? 0.41 : 0.0, 1e-15) << i;
+            EXPECT_NEAR(located.position.x(), points[i].x(), 1e-12) << i;
+        } else {
+            // on a chord of the circle: at most the sagitta of a 3.3° face inside it, at the given azimuth
+            const double r = (located.position - centre).head<2>().norm();
+            EXPECT_LE(r, R * (1.0 + 1e-12)) << i;
+            EXPECT_GE(r, R * std::cos(degreesToRadians(3.3))) << i;
+            EXPECT_NEAR(paperAzimuthOf(located.position, centre), paperAzimuthOf(points[i], centre), 0.1)
+                << i;
+        }
+        // a cell of the patch
+        const Patch& patch = mesh.patches()[mesh.findPatch(located.patch)];
+        const std::vector<Label>& faces = mesh.cellFaces()[cell];
+        EXPECT_TRUE(std::any_of(faces.begin(), faces.end(), [&patch](Label f) {
+            return f >= patch.start && f < patch.end();
+        })) << i;
+    }
+    EXPECT_EQ(sensors.columnNames()[12], "p_patch12");
+    EXPECT_EQ(describe(sensors.sensors()[12]).rfind("patch12 (0.6 0 0.005) surface p patch walls", 0), 0u)
+        << describe(sensors.sensors()[12]);
+}
+
+TEST(SensorArray, PatchProbesAreExactForALinearFieldIn3D) {
+    const PolyMesh& mesh = shearedBox();
+    ASSERT_EQ(mesh.nSolutionDimensions(), 3);
+    const VolField p = linearP3(mesh);
+    const VolField U = sampledField(mesh, "U", 3, [](const Vector&) { return Eigen::RowVectorXd::Zero(3); });
+    // the normal of the sheared left and right walls, x − 0.3 y − 0.2 z = const
+    const Vector n = Vector(1.0, -0.3, -0.2).normalized();
+    const std::vector<Vector> onWall{sheared({0.0, 0.33, 0.21}), sheared({1.0, 0.61, 0.47}),
+                                     sheared({0.0, 0.4, 0.4}), sheared({1.0, 0.05, 0.55})};
+    // given on the wall, a little inside the box, a little outside it, and beyond the left wall's
+    // corner (which is then the nearest point)
+    const std::vector<Vector> given{onWall[0], onWall[1] - 0.03 * n, onWall[2] - 0.05 * n,
+                                    onWall[3] + 0.02 * n, sheared({-0.01, 0.85, 0.65})};
+    const std::vector<Vector> expected{onWall[0], onWall[1], onWall[2], onWall[3], sheared({0.0, 0.8, 0.6})};
+    const SensorArray sensors(mesh,
+                              patchProbeLayout(given, {"left", "right"}, {"a", "b", "c", "d", "corner"}));
+    const Eigen::VectorXd s = sensors.sample(p, U);
+    ASSERT_EQ(s.size(), 5);
+    for (std::size_t i = 0; i < given.size(); ++i) {
+        const Sensor& located = sensors.sensors()[i];
+        EXPECT_LT((located.position - expected[i]).norm(), 1e-12)
+            << i << ": " << located.position.transpose();
+        EXPECT_NEAR(s[i], linearPressure3(expected[i]), 1e-12) << i;
+        EXPECT_EQ(located.patch, i == 1 || i == 3 ? "right" : "left") << i;
+    }
+    EXPECT_EQ(sensors.columnNames(), (std::vector<std::string>{"p_a", "p_b", "p_c", "p_d", "p_corner"}));
+}
+
+TEST(SensorArray, PatchProbeAgreesWithTheCircleSensor) {
+    // At a point of the cylinder wall, L_III blends the extrapolations of the two wall cells around
+    // θ; the patch probe extrapolates from the one cell of the nearest face, to the foot of the point
+    // on that face (up to 2e-5 m inside the circle: the sagitta of a 3.3° face).  Both are exact for
+    // linear fields.  For p = 1 + 2x − 3y + 50 ((x − 0.2)² − (y − 0.2)²) + 40 (x − 0.2)(y − 0.2)
+    // (|H| ≈ 108 m⁻²) each misses the field at its own point by O(|H| h²), h ≈ 2.9 mm the wall face:
+    // ≤ 1.1e-4 here, 2e-4 allowed.  The two points differ in p by up to |∂p/∂r| · 2e-5 ≈ 1.8e-4, so
+    // the readings may differ by ≈ 4e-4 (1.9e-4 at most here).
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const auto exact = [](const Vector& x) {
+        const double dx = x.x() - 0.2, dy = x.y() - 0.2;
+        return linearPressure(x) + 50.0 * (dx * dx - dy * dy) + 40.0 * dx * dy;
+    };
+    const VolField p = sampledField(
+        mesh, "p", 1, [&exact](const Vector& x) { return Eigen::RowVectorXd::Constant(1, exact(x)); });
+    const VolField U = linearU(mesh);
+    for (double theta = 0.0; theta < 360.0; theta += 7.5) {
+        if (std::abs(theta - 90.0) <= 6.0 || std::abs(theta - 270.0) <= 6.0)
+            continue; // the jets are not walls
+        const Vector x = pointAtPaperAzimuth(centre, R, theta);
+        const double circle = SensorArray(mesh, singleSurfaceLayout(theta)).sample(p, U)[0];
+        const SensorArray probe(mesh, patchProbeLayout({x}, {"cylinder"}));
+        const double onPatch = probe.sample(p, U)[0];
+        EXPECT_NEAR(onPatch, circle, 4e-4) << "theta " << theta;
+        EXPECT_NEAR(onPatch, exact(probe.sensors()[0].position), 2e-4) << "theta " << theta;
+        EXPECT_NEAR(circle, exact(x), 2e-4) << "theta " << theta;
+    }
+}
+
+TEST(SensorLayoutInputErrors, PatchProbeInputs) {
+    const std::string head = "layout: patchProbes\npatches: [cylinder]\n";
+    EXPECT_TRUE(
+        contains(errorOf([] { layoutFromText("layout: patchProbes\npatches: []\npoints: [[0, 0]]\n"); }),
+                 "sensorProperties:2:patches: the list of wall patches is empty"));
+    EXPECT_TRUE(contains(errorOf([&] { layoutFromText(head + "points: []\n"); }),
+                         "sensorProperties:3:points: the list of sensor points is empty"));
+    EXPECT_TRUE(contains(errorOf([] { layoutFromText("layout: patchProbes\npoints: [[0, 0]]\n"); }),
+                         "required key 'patches' is missing"));
+    EXPECT_TRUE(contains(errorOf([&] { layoutFromText(head + "points: [[0, 0], [1, 0]]\nnames: [a]\n"); }),
+                         "sensorProperties:4:names: 1 names for 2 points: give one per point, or none for "
+                         "patch0, patch1, …"));
+    EXPECT_TRUE(contains(
+        errorOf([&] { layoutFromText(head + "points: [[0, 0], [1, 0], [2, 0]]\nnames: [a, b, a]\n"); }),
+        "sensorProperties:4:names: the name 'a' is given twice (points 0 and 2)"));
+    EXPECT_TRUE(contains(errorOf([&] { layoutFromText(head + "points: [[0, 0]]\nnames: ['front tap']\n"); }),
+                         "sensorProperties:4:names: name 0 ('front tap') is empty or holds a space"));
+    // the keys of the other layouts are not patchProbes'
+    EXPECT_TRUE(contains(errorOf([&] { layoutFromText(head + "points: [[0, 0]]\nquantity: U\n"); }),
+                         "sensorProperties:4:quantity: unknown key 'quantity'"));
+    EXPECT_TRUE(contains(errorOf([] {
+                             layoutFromText(
+                                 "layout: patchProbes\nwallPatches: [cylinder]\npatches: [cylinder]\n"
+                                 "points: [[0, 0]]\n");
+                         }),
+                         "sensorProperties:2:wallPatches: unknown key 'wallPatches'"));
+}
+
+TEST(SensorLayoutInputErrors, PatchProbesAgainstTheMesh) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const auto locate = [](const PolyMesh& m, const std::string& text) {
+        return errorOf([&] { SensorArray(m, layoutFromText(text)); });
+    };
+    EXPECT_EQ(locate(mesh, "layout: patchProbes\npatches: [cylinder, cilinder2]\npoints: [[0.15, 0.2, 0]]\n"),
+              "sensorProperties:2:patches: the mesh has no patch 'cilinder2' (did you mean 'cylinder'?); its "
+              "patches are: inlet, outlet, walls, cylinder, jet1, jet2, frontAndBack");
+    EXPECT_EQ(
+        locate(mesh, "layout: patchProbes\npatches: [cylinder, jet1]\npoints: [[0.15, 0.2, 0]]\n"),
+        "sensorProperties:2:patches: the patch 'jet1' is of type patch, not wall: surface sensors lie on "
+        "walls; its walls are: walls, cylinder");
+    // a mistyped coordinate, 0.0 for 0.15, is 0.15 m off the wall: not snapped to it
+    const std::string far = locate(mesh, "layout: patchProbes\npatches: [cylinder]\n"
+                                         "points: [[0.25, 0.2, 0], [0.0, 0.2, 0]]\n");
+    EXPECT_TRUE(contains(far, "sensorProperties:3:points: point 1 (0 0.2 0) is 0.15 from the patches "
+                              "[cylinder] (nearest: (0.15 0.2 0) on face "));
+    EXPECT_TRUE(contains(far, " of 'cylinder'), more than that face's size 0.00291: a sensor must lie on the "
+                              "patches"));
+    // farther than the face's size (2.9 mm) by a little: still refused
+    const std::string near =
+        locate(mesh, "layout: patchProbes\npatches: [cylinder]\npoints: [[0.2535, 0.2, 0]]\n");
+    EXPECT_TRUE(contains(near, "point 0 (0.2535 0.2 0) is 0.0035")) << near;
+
+    // a wall patch without faces, and a mesh whose walls are all somewhere else
+    const PolyMesh& box = shearedBox();
+    std::vector<Patch> patches = box.patches();
+    patches.push_back({"sting", "wall", box.nFaces(), 0, {}});
+    const PolyMesh withEmptyWall(box.points(), box.faces(), box.owner(), box.neighbour(), patches);
+    EXPECT_EQ(locate(withEmptyWall, "layout: patchProbes\npatches: [left, sting]\npoints: [[0, 0.4, 0.3]]\n"),
+              "sensorProperties:2:patches: the wall patch 'sting' has no faces");
+    BoxMeshSettings s;
+    const PolyMesh noWalls = buildBoxMesh(s);
+    EXPECT_EQ(
+        locate(noWalls, "layout: patchProbes\npatches: [left]\npoints: [[0, 0.5, 0]]\n"),
+        "sensorProperties:2:patches: the patch 'left' is of type patch, not wall: surface sensors lie on "
+        "walls; the mesh has no wall patch");
+}
+
+TEST(SensorsFunctionObject, WritesPatchProbes) {
+    const PolyMesh& mesh = coarseCylinderMesh();
+    const fs::path caseDir = fs::temp_directory_path() / "dfdrl_sensorsPatchProbes";
+    fs::remove_all(caseDir);
+    fs::create_directories(caseDir);
+    const Dictionary d = Dictionary::fromString(
+        "type: sensors\nlayout: patchProbes\npatches: [cylinder]\npoints: [[0.15, 0.2, 0], [0.25, 0.2, 0]]\n"
+        "names: [front, rear]\n",
+        "controlDict");
+    const fs::path out = caseDir / "postProcessing/wallTaps/0";
+    const FunctionObjectContext ctx{out, mesh, caseDir};
+    const VolField p = linearP(mesh);
+    const VolField U = linearU(mesh);
+    d.get<std::string>("type");
+    {
+        const std::unique_ptr<FunctionObject> f =
+            functionObjects().create("sensors", d.location("type"), "wallTaps", d, ctx);
+        d.checkAllRead();
+        f->execute(FlowView{mesh, U, p, 0.25, 1e-3});
+    }
+    std::ifstream in(out / "sensors.dat");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    ASSERT_EQ(lines.size(), 5u);
+    EXPECT_EQ(lines[0], "# Sensors: layout patchProbes");
+    // located: on the faces at the front and rear points (face centres there, on the circle's chord)
+    EXPECT_EQ(lines[1].rfind("# Sensor 0 front (0.15", 0), 0u) << lines[1];
+    EXPECT_TRUE(contains(lines[1], " 0.2 0) surface p patch cylinder"));
+    EXPECT_TRUE(contains(lines[2], " 0.2 0) surface p patch cylinder"));
+    EXPECT_EQ(lines[3], "# Time\tp_front\tp_rear");
+    std::istringstream row(lines[4]);
+    double t, front, rear;
+    row >> t >> front >> rear;
+    EXPECT_EQ(t, 0.25);
+    EXPECT_NEAR(front, linearPressure({0.15, 0.2, 0.0}), 1e-4); // the face is within 1e-5 of the point
+    EXPECT_NEAR(rear, linearPressure({0.25, 0.2, 0.0}), 1e-4);
     fs::remove_all(caseDir);
 }
