@@ -46,9 +46,10 @@ TEST(SensorLayoutApp, WritesTheTableAndThePicture) {
         << r.output;
 
     const std::string dat = readFile(dir / "postProcessing/sensorLayout/sensors.dat");
-    EXPECT_NE(dat.find("# name\tx\ty\tz\ttheta\tkind\tquantity\tcell\n"), std::string::npos) << dat;
+    EXPECT_NE(dat.find("# name\tx\ty\tz\ttheta\tkind\tquantity\tcell\tpatch\n"), std::string::npos) << dat;
     EXPECT_NE(dat.find("\nsurface4\t0.1845491503\t0.1524471742\t0\t288\tsurface\tp\t"), std::string::npos)
         << dat;
+    EXPECT_NE(dat.find("\t-\n"), std::string::npos) << dat; // no patch: between two faces
     EXPECT_EQ(std::count(dat.begin(), dat.end(), '\n'), 2 + 4);
 
     const std::string svg = readFile(dir / "postProcessing/sensorLayout/sensors.svg");
@@ -67,6 +68,29 @@ TEST(SensorLayoutApp, WakeProbesOfLayoutOne) {
     EXPECT_EQ(count(readFile(dir / "postProcessing/sensorLayout/sensors.svg"), "<circle"), 147u);
 }
 
+TEST(SensorLayoutApp, PatchProbesWhereTheyRead) {
+    const fs::path dir =
+        caseWithSensors("sensorLayoutPatchProbes", "layout: patchProbes\npatches: [cylinder, walls]\n"
+                                                   "points: [[0.25, 0.2, 0], [1.0, 0.412, 0]]\n"
+                                                   "names: [rear, top]\n");
+    const RunResult r = sensorLayout(dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Layout patchProbes from"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("2 sensors, 2 readings"), std::string::npos) << r.output;
+
+    const std::string dat = readFile(dir / "postProcessing/sensorLayout/sensors.dat");
+    // the top one given 2 mm above the wall, listed on it
+    EXPECT_NE(dat.find("\ntop\t1\t0.41\t0\t-\tsurface\tp\t"), std::string::npos) << dat;
+    EXPECT_NE(dat.find("\twalls\n"), std::string::npos) << dat;
+    EXPECT_NE(dat.find("\nrear\t0.2"), std::string::npos) << dat;
+    EXPECT_NE(dat.find("\tcylinder\n"), std::string::npos) << dat;
+
+    const std::string svg = readFile(dir / "postProcessing/sensorLayout/sensors.svg");
+    EXPECT_EQ(count(svg, "<circle"), 2u);
+    EXPECT_NE(svg.find("<title>top (1 0.41 0) surface p patch walls</title>"), std::string::npos) << svg;
+    EXPECT_EQ(svg.find("θ="), std::string::npos); // no azimuth marks: not about the cylinder
+}
+
 TEST(SensorLayoutAppInputErrors, ExitNonZeroNamingFileLineAndKey) {
     const std::vector<std::pair<std::string, std::string>> cases{
         {"layout: L_3\ntheta: 30\n", "constant/sensorProperties:1:layout: unknown value 'L_3' (did you mean"},
@@ -78,6 +102,10 @@ TEST(SensorLayoutAppInputErrors, ExitNonZeroNamingFileLineAndKey) {
         {"layout: L_II\nN: 4\nwallPatches: [cylinder, jet1, jet3]\n",
          "constant/sensorProperties:3:wallPatches: the mesh has no patch 'jet3' (did you mean 'jet1'?)"},
         {"layout: L_III\ntheta: 30\nN: 2\n", "constant/sensorProperties:3:N: unknown key 'N'"},
+        {"layout: patchProbes\npatches: [cylinder, jet1]\npoints: [[0.25, 0.2, 0]]\n",
+         "constant/sensorProperties:2:patches: the patch 'jet1' is of type patch, not wall"},
+        {"layout: patchProbes\npatches: [cylinder]\npoints: [[0.25, 0.2, 0], [0.3, 0.2, 0]]\n",
+         "constant/sensorProperties:3:points: point 1 (0.3 0.2 0) is 0.05 from the patches [cylinder]"},
     };
     const fs::path dir = caseWithSensors("sensorLayoutErrors", "");
     for (const auto& [properties, message] : cases) {

@@ -1,12 +1,16 @@
 // sensorLayout: locates the sensors of constant/sensorProperties in the mesh and shows where they
 // are — a table, postProcessing/sensorLayout/sensors.dat and a picture
-// postProcessing/sensorLayout/sensors.svg of the sensors over the mesh near the cylinder.
+// postProcessing/sensorLayout/sensors.svg of the sensors over the mesh near them (its back
+// plane, z min: a 3D mesh shows its boundary there).  Patch probes are listed where they read,
+// on their faces, with their patch.
 //
 //   sensorLayout [-case DIR]
 //
 // Layouts and their keys: lib/postProcessing/SensorLayout.hpp and docs/case-format.md.  A sensor
-// outside the mesh, a missing wall patch or a bad key stops it with file:line:key.
+// outside the mesh, a missing wall patch, a patch probe off its patches or a bad key stops it
+// with file:line:key.
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "core/Application.hpp"
@@ -21,16 +25,20 @@ using namespace dfdrl;
 namespace {
 
 std::string thetaText(const Sensor& s) {
-    return s.kind == SensorKind::surface ? fmt::format("{:.6g}", s.theta) : "-";
+    return std::isfinite(s.theta) ? fmt::format("{:.6g}", s.theta) : "-";
+}
+
+std::string patchText(const Sensor& s) {
+    return s.patch.empty() ? "-" : s.patch;
 }
 
 std::string cellsText(const std::vector<Label>& cells) {
     return fmt::format("{}", fmt::join(cells, "/"));
 }
 
-/// Whether the layout is placed about the cylinder (`points` are free).
+/// Whether the layout is placed about the cylinder (`points` and `patchProbes` are free).
 bool aboutCylinder(const SensorLayout& layout) {
-    return layout.name != "points";
+    return layout.name == "L_I" || layout.name == "L_II" || layout.name == "L_III";
 }
 
 /// The picture's window: every sensor and the cylinder they are placed about, with a margin,
@@ -154,11 +162,12 @@ std::string sensorsSvg(const SensorLayout& layout, const PolyMesh& mesh) {
             w.px(s.position.x()), w.py(s.position.y()), surface ? "#d62728" : "#ff7f0e", describe(s));
         if (!labelled)
             continue;
-        // surface sensors labelled outside the wall, field sensors to their right
-        const Vector at = surface ? pointAtPaperAzimuth(c, R + 14.0 / w.scale, s.theta)
-                                  : Vector(s.position + Vector(8.0 / w.scale, 0.0, 0.0));
+        // sensors on the circle labelled outside the wall, the others to their right
+        const bool onCircle = std::isfinite(s.theta);
+        const Vector at = onCircle ? pointAtPaperAzimuth(c, R + 14.0 / w.scale, s.theta)
+                                   : Vector(s.position + Vector(8.0 / w.scale, 0.0, 0.0));
         svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"{}\">{}</text>\n", w.px(at.x()),
-                           w.py(at.y()) + 4, surface ? "middle" : "start", s.name);
+                           w.py(at.y()) + 4, onCircle ? "middle" : "start", s.name);
     }
     svg += "</svg>\n";
     return svg;
@@ -173,26 +182,26 @@ int main(int argc, char** argv) {
         [](const ApplicationArgs& args) {
             const CaseDirectory cd(args.caseDir);
             const std::filesystem::path properties = cd.constant("sensorProperties");
-            const SensorLayout layout = SensorLayout::readFile(properties);
             const PolyMesh mesh = readPolyMesh(cd.polyMesh());
-            const SensorArray sensors(mesh, layout);
+            const SensorArray sensors(mesh, SensorLayout::readFile(properties));
+            const SensorLayout& layout = sensors.layout(); // as located: patch probes on their faces
 
             log::info("Layout {} from {}: {} sensors, {} readings", layout.name, properties.string(),
                       layout.sensors.size(), sensors.nReadings());
-            const std::string columns = "name\tx\ty\tz\ttheta\tkind\tquantity\tcell";
+            const std::string columns = "name\tx\ty\tz\ttheta\tkind\tquantity\tcell\tpatch";
             std::string table =
                 fmt::format("# Sensor layout {} from {}\n# {}\n", layout.name, properties.string(), columns);
-            log::info("  {:<12} {:>10} {:>10} {:>10} {:>9}  {:<8} {:<8} {}", "name", "x", "y", "z", "theta",
-                      "kind", "quantity", "cell");
+            log::info("  {:<12} {:>10} {:>10} {:>10} {:>9}  {:<8} {:<8} {:<10} {}", "name", "x", "y", "z",
+                      "theta", "kind", "quantity", "cell", "patch");
             for (std::size_t i = 0; i < layout.sensors.size(); ++i) {
                 const Sensor& s = layout.sensors[i];
                 const std::string cells = cellsText(sensors.cellsOf(i));
-                log::info("  {:<12} {:>10.6g} {:>10.6g} {:>10.6g} {:>9}  {:<8} {:<8} {}", s.name,
+                log::info("  {:<12} {:>10.6g} {:>10.6g} {:>10.6g} {:>9}  {:<8} {:<8} {:<10} {}", s.name,
                           s.position.x(), s.position.y(), s.position.z(), thetaText(s), toString(s.kind),
-                          toString(s.quantity), cells);
-                table += fmt::format("{}\t{:.10g}\t{:.10g}\t{:.10g}\t{}\t{}\t{}\t{}\n", s.name,
+                          toString(s.quantity), cells, patchText(s));
+                table += fmt::format("{}\t{:.10g}\t{:.10g}\t{:.10g}\t{}\t{}\t{}\t{}\t{}\n", s.name,
                                      s.position.x(), s.position.y(), s.position.z(), thetaText(s),
-                                     toString(s.kind), toString(s.quantity), cells);
+                                     toString(s.kind), toString(s.quantity), cells, patchText(s));
             }
 
             const std::filesystem::path out = cd.root() / "postProcessing" / "sensorLayout";
