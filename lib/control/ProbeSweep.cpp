@@ -9,6 +9,7 @@
 #include <mutex>
 #include <numeric>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -41,10 +42,11 @@ std::vector<std::pair<std::string, YAML::Node>> expandLayout(const Dictionary& i
     YAML::Node node = YAML::Clone(item.node());
     node.remove("states"); // the sweep's keys, not the layout's
     node.remove("repeats");
+    // keys whose value is itself a list, not values to sweep
+    const std::set<std::string> listValued{"points", "centre", "wallPatches", "patches", "names"};
     std::string listKey;
     for (const auto& kv : node)
-        if (kv.second.IsSequence() && kv.first.as<std::string>() != "points" && kv.first.as<std::string>() != "centre" &&
-            kv.first.as<std::string>() != "wallPatches") {
+        if (kv.second.IsSequence() && !listValued.count(kv.first.as<std::string>())) {
             if (!listKey.empty())
                 throw item.error(kv.first.as<std::string>(), "only one key of a layout may list values");
             listKey = kv.first.as<std::string>();

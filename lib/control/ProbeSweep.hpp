@@ -46,7 +46,7 @@ namespace dfdrl {
 
 struct SweepEntry {
     std::string name;        // e.g. L_III-theta150-DF-seed0
-    std::string layout;      // L_I, L_II, L_III, points
+    std::string layout;      // L_I, L_II, L_III, points, patchProbes
     std::string parameter;   // "theta 150", "N 4", or ""
     std::string sensorYaml;  // constant/sensorProperties of the sub-case
     std::string state;       // dynamicFeature | vanilla

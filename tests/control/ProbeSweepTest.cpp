@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "PlantCase.hpp"
+#include "control/ProbeSweep.hpp"
 #include "core/Version.hpp"
 
 using namespace dfdrl::test;
@@ -185,4 +186,18 @@ TEST(ProbeSweep, LayoutItemsNarrowTheStatesAndRepeats) {
     EXPECT_NE(e.status, 0);
     EXPECT_NE(e.output.find("probeSweepDict:3"), std::string::npos) << e.output;
     EXPECT_NE(e.output.find("L_II-N4-DF-seed5 a second time"), std::string::npos) << e.output;
+}
+
+TEST(ProbeSweep, ListValuedKeysOfAPatchProbeLayoutAreNotSwept) {
+    // patches, points and names are lists of the one layout, as wallPatches and centre are
+    const fs::path dir =
+        sweepCase("patchProbes", "layouts:\n  - {layout: patchProbes, patches: [cylinder], points: [[0.25, 0.2, 0], "
+                                 "[0.15, 0.2, 0]], names: [rear, front]}\n  - {layout: L_III, theta: [150, 160]}\n");
+    const dfdrl::SweepPlan plan = dfdrl::SweepPlan::read(dir);
+    ASSERT_EQ(plan.entries.size(), 3u);
+    EXPECT_EQ(plan.entries[0].name, "patchProbes-DF-seed5");
+    EXPECT_EQ(plan.entries[0].parameter, "");
+    EXPECT_NE(plan.entries[0].sensorYaml.find("names: [rear, front]"), std::string::npos) << plan.entries[0].sensorYaml;
+    EXPECT_EQ(plan.entries[2].name, "L_III-theta160-DF-seed5");
+    fs::remove_all(dir);
 }
