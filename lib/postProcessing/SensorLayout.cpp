@@ -246,30 +246,33 @@ std::vector<WallFace> wallFaces(const PolyMesh& mesh, const SensorLayout& layout
     return faces;
 }
 
-/// The point of triangle abc nearest to x (Ericson, Real-Time Collision Detection, §5.1.5): by
-/// the Voronoi region of the triangle's vertices, edges or interior that x lies in.
+/// The point of segment ab nearest to x.
+Vector nearestOnSegment(const Vector& x, const Vector& a, const Vector& b) {
+    const Vector ab = b - a;
+    const double length2 = ab.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp((x - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+    return a + t * ab;
+}
+
+/// The point of triangle abc nearest to x: x's projection onto the triangle's plane if it falls
+/// inside (all three barycentric weights non-negative), else the nearest point of its edges.
 Vector nearestOnTriangle(const Vector& x, const Vector& a, const Vector& b, const Vector& c) {
-    const Vector ab = b - a, ac = c - a;
-    const double d1 = ab.dot(x - a), d2 = ac.dot(x - a);
-    if (d1 <= 0.0 && d2 <= 0.0)
-        return a;
-    const double d3 = ab.dot(x - b), d4 = ac.dot(x - b);
-    if (d3 >= 0.0 && d4 <= d3)
-        return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-        return a + d1 / (d1 - d3) * ab;
-    const double d5 = ab.dot(x - c), d6 = ac.dot(x - c);
-    if (d6 >= 0.0 && d5 <= d6)
-        return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-        return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denom = 1.0 / (va + vb + vc);
-    return a + vb * denom * ab + vc * denom * ac;
+    const Vector n = (b - a).cross(c - a);
+    const double area2 = n.squaredNorm();
+    if (area2 > 0.0) {
+        const Vector p = x - (x - a).dot(n) / area2 * n;
+        // the weight of each vertex: the signed area of the sub-triangle opposite it, over the whole
+        const double wa = (c - b).cross(p - b).dot(n) / area2;
+        const double wb = (a - c).cross(p - c).dot(n) / area2;
+        const double wc = 1.0 - wa - wb;
+        if (wa >= 0.0 && wb >= 0.0 && wc >= 0.0)
+            return p;
+    }
+    Vector best = nearestOnSegment(x, a, b);
+    for (const Vector& y : {nearestOnSegment(x, b, c), nearestOnSegment(x, c, a)})
+        if ((y - x).squaredNorm() < (best - x).squaredNorm())
+            best = y;
+    return best;
 }
 
 struct WallPoint {
@@ -284,22 +287,21 @@ std::vector<std::pair<Label, std::size_t>> patchFaces(const PolyMesh& mesh, cons
     std::vector<std::pair<Label, std::size_t>> faces; // (face, patch index)
     for (std::size_t k = 0; k < layout.patches.size(); ++k) {
         const Patch& patch = meshPatch(mesh, layout.patches[k], layout.patchesSource);
-        if (patch.type != "wall") {
-            std::vector<std::string> walls;
+        // a wall or a plain patch (the paper's jets are patches in the cylinder's wall); not empty,
+        // symmetry, cyclic or wedge patches, which hold no surface
+        if (patch.type != "wall" && patch.type != "patch") {
+            std::vector<std::string> surfaces;
             for (const Patch& p : mesh.patches())
-                if (p.type == "wall")
-                    walls.push_back(p.name);
+                if (p.type == "wall" || p.type == "patch")
+                    surfaces.push_back(p.name);
             throw InputError(layout.patchesSource,
-                             fmt::format("the patch '{}' is of type {}, not wall: surface sensors lie on "
-                                         "walls; {}",
-                                         patch.name, patch.type,
-                                         walls.empty()
-                                             ? "the mesh has no wall patch"
-                                             : fmt::format("its walls are: {}", fmt::join(walls, ", "))));
+                             fmt::format("the patch '{}' is of type {}: patch probes lie on wall or patch "
+                                         "patches; the mesh's are: {}",
+                                         patch.name, patch.type, fmt::join(surfaces, ", ")));
         }
         if (patch.size == 0)
             throw InputError(layout.patchesSource,
-                             fmt::format("the wall patch '{}' has no faces", patch.name));
+                             fmt::format("the patch '{}' has no faces", patch.name));
         for (Label f = patch.start; f < patch.end(); ++f)
             faces.emplace_back(f, k);
     }

@@ -102,8 +102,8 @@ TEST(SensorLayoutAppInputErrors, ExitNonZeroNamingFileLineAndKey) {
         {"layout: L_II\nN: 4\nwallPatches: [cylinder, jet1, jet3]\n",
          "constant/sensorProperties:3:wallPatches: the mesh has no patch 'jet3' (did you mean 'jet1'?)"},
         {"layout: L_III\ntheta: 30\nN: 2\n", "constant/sensorProperties:3:N: unknown key 'N'"},
-        {"layout: patchProbes\npatches: [cylinder, jet1]\npoints: [[0.25, 0.2, 0]]\n",
-         "constant/sensorProperties:2:patches: the patch 'jet1' is of type patch, not wall"},
+        {"layout: patchProbes\npatches: [cylinder, frontAndBack]\npoints: [[0.25, 0.2, 0]]\n",
+         "constant/sensorProperties:2:patches: the patch 'frontAndBack' is of type empty"},
         {"layout: patchProbes\npatches: [cylinder]\npoints: [[0.25, 0.2, 0], [0.3, 0.2, 0]]\n",
          "constant/sensorProperties:3:points: point 1 (0.3 0.2 0) is 0.05 from the patches [cylinder]"},
     };

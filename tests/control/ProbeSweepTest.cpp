@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "PlantCase.hpp"
-#include "control/ProbeSweep.hpp"
+#include "drl/ProbeSweep.hpp"
 #include "core/Version.hpp"
 
 using namespace dfdrl::test;

@@ -585,11 +585,9 @@ TEST(SensorArray, PatchProbeAgreesWithTheCircleSensor) {
         mesh, "p", 1, [&exact](const Vector& x) { return Eigen::RowVectorXd::Constant(1, exact(x)); });
     const VolField U = linearU(mesh);
     for (double theta = 0.0; theta < 360.0; theta += 7.5) {
-        if (std::abs(theta - 90.0) <= 6.0 || std::abs(theta - 270.0) <= 6.0)
-            continue; // the jets are not walls
         const Vector x = pointAtPaperAzimuth(centre, R, theta);
         const double circle = SensorArray(mesh, singleSurfaceLayout(theta)).sample(p, U)[0];
-        const SensorArray probe(mesh, patchProbeLayout({x}, {"cylinder"}));
+        const SensorArray probe(mesh, patchProbeLayout({x}, {"cylinder", "jet1", "jet2"}));
         const double onPatch = probe.sample(p, U)[0];
         EXPECT_NEAR(onPatch, circle, 4e-4) << "theta " << theta;
         EXPECT_NEAR(onPatch, exact(probe.sensors()[0].position), 2e-4) << "theta " << theta;
@@ -634,9 +632,9 @@ TEST(SensorLayoutInputErrors, PatchProbesAgainstTheMesh) {
               "sensorProperties:2:patches: the mesh has no patch 'cilinder2' (did you mean 'cylinder'?); its "
               "patches are: inlet, outlet, walls, cylinder, jet1, jet2, frontAndBack");
     EXPECT_EQ(
-        locate(mesh, "layout: patchProbes\npatches: [cylinder, jet1]\npoints: [[0.15, 0.2, 0]]\n"),
-        "sensorProperties:2:patches: the patch 'jet1' is of type patch, not wall: surface sensors lie on "
-        "walls; its walls are: walls, cylinder");
+        locate(mesh, "layout: patchProbes\npatches: [cylinder, frontAndBack]\npoints: [[0.15, 0.2, 0]]\n"),
+        "sensorProperties:2:patches: the patch 'frontAndBack' is of type empty: patch probes lie on wall "
+        "or patch patches; the mesh's are: inlet, outlet, walls, cylinder, jet1, jet2");
     // a mistyped coordinate, 0.0 for 0.15, is 0.15 m off the wall: not snapped to it
     const std::string far = locate(mesh, "layout: patchProbes\npatches: [cylinder]\n"
                                          "points: [[0.25, 0.2, 0], [0.0, 0.2, 0]]\n");
@@ -649,19 +647,13 @@ TEST(SensorLayoutInputErrors, PatchProbesAgainstTheMesh) {
         locate(mesh, "layout: patchProbes\npatches: [cylinder]\npoints: [[0.2535, 0.2, 0]]\n");
     EXPECT_TRUE(contains(near, "point 0 (0.2535 0.2 0) is 0.0035")) << near;
 
-    // a wall patch without faces, and a mesh whose walls are all somewhere else
+    // a wall patch without faces
     const PolyMesh& box = shearedBox();
     std::vector<Patch> patches = box.patches();
     patches.push_back({"sting", "wall", box.nFaces(), 0, {}});
     const PolyMesh withEmptyWall(box.points(), box.faces(), box.owner(), box.neighbour(), patches);
     EXPECT_EQ(locate(withEmptyWall, "layout: patchProbes\npatches: [left, sting]\npoints: [[0, 0.4, 0.3]]\n"),
-              "sensorProperties:2:patches: the wall patch 'sting' has no faces");
-    BoxMeshSettings s;
-    const PolyMesh noWalls = buildBoxMesh(s);
-    EXPECT_EQ(
-        locate(noWalls, "layout: patchProbes\npatches: [left]\npoints: [[0, 0.5, 0]]\n"),
-        "sensorProperties:2:patches: the patch 'left' is of type patch, not wall: surface sensors lie on "
-        "walls; the mesh has no wall patch");
+              "sensorProperties:2:patches: the patch 'sting' has no faces");
 }
 
 TEST(SensorsFunctionObject, WritesPatchProbes) {
