@@ -2,7 +2,7 @@
 # Shared first half of the reference cases' Allrun: makes CASE/run/ from a tutorial
 # (tutorials/cylinder2D/Re100 unless named) with CASE/overrides/ on top, meshes it and runs the
 # uncontrolled flow to t = 10, the developed state that training episodes start from. Finished
-# steps are skipped.
+# steps are skipped; overrides/ is copied again every time.
 #
 #   cases/prepareRun.sh CASE [TUTORIAL]   # e.g. Re500; binaries from $DFDRL_BIN (default: build/bin)
 set -euo pipefail
@@ -15,9 +15,10 @@ cd "$caseDir"
 if [[ ! -d run ]]; then
   cp -r "$root/tutorials/cylinder2D/$tutorial" run
   run/Allclean > /dev/null
-  [[ -d overrides ]] && cp -r overrides/. run/
-  sed -i 's/^endTime: .*/endTime: 10          # the stored developed state episodes start from/' run/system/controlDict
 fi
+# The case's own settings, every time: an edit of overrides/ (e.g. more repeats) takes effect in run/.
+if [[ -d overrides ]]; then cp -r overrides/. run/; fi
+sed -i 's/^endTime: .*/endTime: 10          # the stored developed state episodes start from/' run/system/controlDict
 cd run
 meshOnce > /dev/null
 [[ -d 10 ]] || runApplication cylinderFoamDRL > /dev/null
