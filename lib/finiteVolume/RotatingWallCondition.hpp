@@ -11,7 +11,7 @@
 // removes the normal part for the same reason).  On a circle about the origin u_f = v_f: tangential,
 // |u_f| = ω r.  ω [rad/s] is positive anticlockwise about `axis` (right-hand rule): about +z, a
 // cylinder in a flow along +x with ω > 0 moves against the flow at its top and with it at its
-// bottom, and its lift is negative (the Magnus effect; tests/control/TwoActuatorsTest.cpp).
+// bottom, and its lift is negative (the Magnus effect; tests/drl/TwoActuatorsTest.cpp).
 //
 // ω is the control value of the ControlledCondition interface (fields/ControlledCondition.hpp),
 // of the signal named by `signal` (default: the patch's name, so that several walls rotate

@@ -2,7 +2,7 @@
 // others, entries run apart and collected, and errors that name the sweep dictionary's line.
 #include <gtest/gtest.h>
 
-#include "PlantCase.hpp"
+#include "../control/PlantCase.hpp"
 #include "drl/ProbeSweep.hpp"
 #include "core/Version.hpp"
 

@@ -4,7 +4,7 @@
 // cylinder as the Magnus effect says; dfTrain trains a policy of two actions that dfEval runs.
 #include <gtest/gtest.h>
 
-#include "PlantCase.hpp"
+#include "../control/PlantCase.hpp"
 #include "drl/FlowControlEnvironment.hpp"
 #include "postProcessing/ForceHistory.hpp"
 #include "rl/Checkpoint.hpp"

@@ -15,7 +15,7 @@
 #include <regex>
 
 #include "../BuildFingerprint.hpp"
-#include "PlantCase.hpp"
+#include "../control/PlantCase.hpp"
 #include "drl/FlowControlEnvironment.hpp"
 
 using namespace dfdrl;

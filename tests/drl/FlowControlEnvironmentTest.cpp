@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "../ErrorMessage.hpp"
-#include "PlantCase.hpp"
+#include "../control/PlantCase.hpp"
 #include "drl/FlowControlEnvironment.hpp"
 #include "postProcessing/ForceHistory.hpp"
 

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <thread>
 
-#include "PlantCase.hpp"
+#include "../control/PlantCase.hpp"
 
 using namespace dfdrl::test;
 namespace fs = std::filesystem;
