@@ -31,22 +31,22 @@ std::unique_ptr<FlowControl> FlowControl::read(FlowCase& flowCase) {
 FlowControl::FlowControl(FlowCase& flowCase, const ActuationSettings& actuation,
                          std::unique_ptr<ControlLaw> law)
     : case_(flowCase), actuators_(flowCase.flow(), actuation),
-      stepsPerAction_(actuation.stepsPerAction(flowCase.flow().deltaT())), law_(std::move(law)) {
+      stepsPerAction_(actuation.stepsPerAction(flowCase.time().deltaT())), law_(std::move(law)) {
     // Mid-action (a restart): the action of the period under way, the amplitudes as written.
     // (An open-loop law gives the same action again; a policy sees the flow of now.)
-    const long index = flowCase.flow().timeIndex();
+    const long index = flowCase.time().timeIndex();
     if (index % stepsPerAction_ != 0)
         actuators_.setAction(lawAction(index - index % stepsPerAction_));
 }
 
 Eigen::VectorXd FlowControl::lawAction(long timeIndex) {
-    // The law sees t = n Δt, not the flow's time: that is a sum of steps in a run, but the folder's
-    // name (rounded) after a restart, and an open-loop law would then differ at round-off.
-    return law_->action(case_.view(static_cast<double>(timeIndex) * case_.flow().deltaT()));
+    // The law sees t = n Δt, not the case's time: that starts from the folder's name (rounded) after a
+    // restart, and an open-loop law would then differ at round-off.
+    return law_->action(case_.view(case_.time().stepTime(timeIndex)));
 }
 
 void FlowControl::beforeStep() {
-    const long index = case_.flow().timeIndex();
+    const long index = case_.time().timeIndex();
     if (index % stepsPerAction_ == 0)
         actuators_.setAction(lawAction(index));
     actuators_.advance();

@@ -46,7 +46,7 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
                                                const EnvironmentSettings& settings,
                                                const ActuationSettings& actuation)
     : settings_(settings), actuation_(actuation), case_(caseDir, environmentOptions(caseDir, settings)),
-      actuators_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.flow().deltaT())),
+      actuators_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.time().deltaT())),
       sensors_(case_.mesh(), SensorLayout::readFile(case_.caseDir().constant("sensorProperties"))) {
     if (!case_.forceSettings())
         throw InputError(fmt::format("{}: the environment needs a forceCoeffs function (its reward is the drag)",
@@ -113,7 +113,7 @@ rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& actio
         cl2 += cl_[i] * cl_[i] / n;
         clAbs += std::abs(cl_[i]) / n;
     }
-    r.info = {{"Cd", cd}, {"Cl", cl}, {"ClSquared", cl2}, {"ClAbs", clAbs}, {"time", case_.flow().time()}};
+    r.info = {{"Cd", cd}, {"Cl", cl}, {"ClSquared", cl2}, {"ClAbs", clAbs}, {"time", case_.time().value()}};
     actuators_.addInfo(r.info, forceSettings_.magUInf, forceSettings_.lRef);
     return r;
 }

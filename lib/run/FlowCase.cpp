@@ -1,6 +1,5 @@
 #include "run/FlowCase.hpp"
 
-#include <cmath>
 #include <utility>
 
 #include "core/Log.hpp"
@@ -13,47 +12,6 @@ namespace dfdrl {
 namespace {
 
 const foam::Dimensions convectionDims{0, 4, -2, 0, 0, 0, 0}; // Σ φ u over a cell
-const double maxSteps = 1e12; // time steps of a run: a year at 30 000 steps per second
-
-RunControl readRunControl(const Dictionary& d) {
-    RunControl c;
-    d.getOr<std::string>("application", "");
-    c.startFrom = d.getChoiceOr("startFrom", c.startFrom, {"startTime", "latestTime"});
-    c.startTime = d.getOr<double>("startTime", 0.0);
-    c.endTime = d.get<double>("endTime");
-    if (!(c.endTime > c.startTime))
-        throw d.error("endTime", fmt::format("endTime {:g} must be after startTime {:g}", c.endTime, c.startTime));
-    c.writeInterval = d.getInRange("writeInterval", 0.0, 1e300);
-    c.reportInterval = d.getAtLeastOr<int>("reportInterval", c.reportInterval, 1);
-    c.timePrecision = d.getAtLeastOr<int>("timePrecision", c.timePrecision, 1);
-    c.stopAt = d.getChoiceOr("stopAt", c.stopAt, {"endTime", "steadyState"});
-    if (const auto steady = d.optionalSubDict("steadyState")) {
-        c.steadyTolerance = steady->getInRange("tolerance", 1e-300, 1e300);
-        steady->checkAllRead();
-    }
-    return c;
-}
-
-/// Refuses a timePrecision too small to tell the run's write times apart (a later time would
-/// replace an earlier folder, or the start time's): consecutive names are compared up front.
-void checkTimePrecision(const Dictionary& controlDict, const RunControl& c, double startTime, double deltaT) {
-    const long first = std::lround(startTime / deltaT);
-    const long last = first + std::max(0L, std::lround((c.endTime - startTime) / deltaT));
-    const long every = std::max(1L, std::lround(c.writeInterval / deltaT));
-    double previous = startTime;
-    for (long i = (first / every + 1) * every, index = first; index < last; i += every) {
-        index = std::min(i, last); // the last step is always written
-        const double time = startTime + static_cast<double>(index - first) * deltaT;
-        const std::string name = CaseDirectory::timeName(time, c.timePrecision);
-        if (name == CaseDirectory::timeName(previous, c.timePrecision))
-            throw controlDict.error("timePrecision",
-                                    fmt::format("{} significant digits cannot tell the times {:.10g} and {:.10g} "
-                                                "apart (both would be the folder '{}', the later replacing the "
-                                                "earlier): raise timePrecision",
-                                                c.timePrecision, previous, time, name));
-        previous = time;
-    }
-}
 
 LinearSolverSettings readLinearSolver(const Dictionary& d) {
     LinearSolverSettings s;
@@ -65,9 +23,8 @@ LinearSolverSettings readLinearSolver(const Dictionary& d) {
     return s;
 }
 
-IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd, const Dictionary& controlDict) {
+IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd) {
     IncompressibleFlowSettings s;
-    s.deltaT = controlDict.getInRange("deltaT", 1e-300, 1e300);
     const Dictionary transport = Dictionary::readFile(cd.constant("transportProperties"));
     s.nu = transport.getInRange("nu", 0.0, 1e300);
     transport.checkAllRead();
@@ -106,28 +63,23 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd, const Dicti
 
 FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& options) : case_(dir) {
     const Dictionary controlDict = Dictionary::readFile(case_.system("controlDict"));
-    control_ = readRunControl(controlDict);
-    const IncompressibleFlowSettings settings = readFlowSettings(case_, controlDict);
+    time_ = std::make_unique<Time>(Time::read(controlDict));
+    const IncompressibleFlowSettings settings = readFlowSettings(case_);
 
     mesh_ = std::make_unique<PolyMesh>(readPolyMesh(case_.polyMesh()));
-    startTime_ = options.startTime        ? *options.startTime
-                 : control_.startFrom == "latestTime" ? case_.latestTime()
-                                                      : control_.startTime;
-    checkTimePrecision(controlDict, control_, startTime_, settings.deltaT);
-    const std::string timeName = CaseDirectory::timeName(startTime_, control_.timePrecision);
+    startTime_ = options.startTime                    ? *options.startTime
+                 : time_->startFrom() == "latestTime" ? case_.latestTime()
+                                                      : time_->startTime();
+    time_->checkTimePrecision(startTime_);
+    const std::string timeName = time_->timeName(startTime_);
     const std::filesystem::path timeDir = case_.root() / timeName;
     if (!std::filesystem::is_directory(timeDir))
         throw IOError(fmt::format("start time folder '{}' does not exist", timeDir.string()));
     VolField U = readVolField(timeDir / "U", "U", *mesh_, 3, velocityDimensions);
     VolField p = readVolField(timeDir / "p", "p", *mesh_, 1, kinematicPressureDimensions);
-    flow_ = std::make_unique<IncompressibleFlow>(*mesh_, std::move(U), std::move(p), settings);
-    // A step so small that the run needs more steps than a long counts (or t + deltaT == t) is a typo.
-    if (!(std::max(std::abs(startTime_), std::abs(control_.endTime)) / settings.deltaT <= maxSteps))
-        throw controlDict.error("deltaT", fmt::format("deltaT {:g} makes more than {:g} steps from time 0 to "
-                                                      "endTime {:g}",
-                                                      settings.deltaT, maxSteps, control_.endTime));
-    const long index = std::lround(startTime_ / settings.deltaT);
-    flow_->setTime(startTime_, index);
+    flow_ = std::make_unique<IncompressibleFlow>(*mesh_, *time_, std::move(U), std::move(p), settings);
+    time_->checkStepCount(startTime_);
+    flow_->setTime(startTime_, time_->nearestIndex(startTime_));
     const bool hasPhi = std::filesystem::exists(timeDir / "phi");
     const bool hasConvection = std::filesystem::exists(timeDir / "convectionU_0");
     // The earliest folder (0/) holds the initial U and p only; a later one is a written time, which
@@ -175,16 +127,12 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
         executeFunctionObjects();
 }
 
-long FlowCase::stepsToRun() const {
-    return std::max(0L, std::lround((control_.endTime - flow_->time()) / flow_->deltaT()));
-}
-
 void FlowCase::executeFunctionObjects() {
     const FlowView now = view();
     for (auto& f : functions_)
         f->execute(now);
     if (forces_) {
-        tHist_.push_back(flow_->time());
+        tHist_.push_back(time_->value());
         cdHist_.push_back(forces_->latest().Cd);
         clHist_.push_back(forces_->latest().Cl);
     }
@@ -200,7 +148,7 @@ void FlowCase::advance() {
 }
 
 void FlowCase::writeTime() const {
-    const std::string name = CaseDirectory::timeName(flow_->time(), control_.timePrecision);
+    const std::string name = time_->timeName();
     const std::filesystem::path final = case_.root() / name;
     const std::filesystem::path partial = case_.root() / ("." + name + ".partial");
     std::filesystem::remove_all(partial);
@@ -231,8 +179,9 @@ std::vector<std::string> FlowCase::describe() const {
     lines.push_back(fmt::format("mesh        : {} cells, {} faces, {}D, max non-orthogonality {:.2f} deg",
                                 mesh_->nCells(), mesh_->nFaces(), mesh_->nSolutionDimensions(),
                                 flow_->geometry().maxNonOrthogonality()));
-    lines.push_back(fmt::format("time        : {:g} -> {:g}, deltaT {:g} ({} steps), write every {:g}", startTime_,
-                                control_.endTime, s.deltaT, stepsToRun(), control_.writeInterval));
+    lines.push_back(fmt::format("time        : {:g} -> {:g}, deltaT {:g} ({} steps), write every {:g}",
+                                startTime_, time_->endTime(), time_->deltaT(), time_->stepsToEnd(),
+                                time_->writeInterval()));
     lines.push_back(fmt::format("physics     : nu {:g}", s.nu));
     lines.push_back(fmt::format("schemes     : div(phi,U) {}, grad {}", s.convection.name(),
                                 s.gradient == GradientScheme::leastSquares ? "leastSquares" : "Gauss linear"));
@@ -250,8 +199,7 @@ std::vector<std::string> FlowCase::describe() const {
 }
 
 long FlowCase::run(const std::function<void()>& beforeStep) {
-    const long nSteps = stepsToRun();
-    const long writeEvery = std::max(1L, std::lround(control_.writeInterval / flow_->deltaT()));
+    const long nSteps = time_->stepsToEnd();
     const double t0 = wallTime();
     double tReport = t0;
     for (long step = 1; step <= nSteps; ++step) {
@@ -263,26 +211,27 @@ long FlowCase::run(const std::function<void()>& beforeStep) {
             log::warning("the run diverged; the last written time folder holds the last good state");
             throw;
         }
-        const bool steady =
-            control_.stopAt == "steadyState" && flow_->lastStep().velocityRate <= control_.steadyTolerance;
-        if (flow_->timeIndex() % writeEvery == 0 || step == nSteps || steady)
+        const bool steady = time_->isSteady(flow_->lastStep().velocityRate);
+        if (time_->isWriteStep() || step == nSteps || steady)
             writeTime();
         if (steady) {
-            log::info("Time = {:<10.6g} steady: max |du/dt| / max |u| = {:.3g} <= tolerance {:g}", flow_->time(),
-                      flow_->lastStep().velocityRate, control_.steadyTolerance);
+            log::info("Time = {:<10.6g} steady: max |du/dt| / max |u| = {:.3g} <= tolerance {:g}",
+                      time_->value(), flow_->lastStep().velocityRate, time_->steadyTolerance());
             return step;
         }
-        if (step % control_.reportInterval == 0 || step == nSteps) {
+        const int reportInterval = time_->reportInterval();
+        if (step % reportInterval == 0 || step == nSteps) {
             const double now = wallTime();
-            const int sinceLast = step % control_.reportInterval == 0 ? control_.reportInterval
-                                                                      : static_cast<int>(step % control_.reportInterval);
+            const int sinceLast =
+                step % reportInterval == 0 ? reportInterval : static_cast<int>(step % reportInterval);
             const StepReport& r = flow_->lastStep();
             std::string forces;
             if (forces_)
                 forces = fmt::format("  Cd {:.4f}  Cl {:+.4f}", forces_->latest().Cd, forces_->latest().Cl);
-            log::info("Time = {:<10.6g} Courant max {:.3f}  continuity {:.1e}{}  {:.3f} ms/step  ETA {:.0f} s",
-                      flow_->time(), r.courantMax, r.continuityError, forces, 1e3 * (now - tReport) / sinceLast,
-                      (now - t0) / step * (nSteps - step));
+            log::info(
+                "Time = {:<10.6g} Courant max {:.3f}  continuity {:.1e}{}  {:.3f} ms/step  ETA {:.0f} s",
+                time_->value(), r.courantMax, r.continuityError, forces, 1e3 * (now - tReport) / sinceLast,
+                (now - t0) / step * (nSteps - step));
             tReport = now;
         }
     }

@@ -2,7 +2,8 @@
 // A flow case read from its folder: settings (system/controlDict, fvSchemes, fvSolution,
 // constant/transportProperties — YAML), the mesh (constant/polyMesh), the fields of the start
 // time, and the function objects.  The application's time loop and the RL environment both
-// drive it through advance().
+// drive it through advance().  It owns the case's Time (io/Time.hpp): the solver steps it, the
+// time loop reads its schedule.
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -14,17 +15,6 @@
 #include "solvers/IncompressibleFlow.hpp"
 
 namespace dfdrl {
-
-struct RunControl {
-    std::string startFrom = "latestTime"; // startTime | latestTime
-    double startTime = 0.0;
-    double endTime = 1.0;
-    double writeInterval = 1.0; // simulated time between written time folders
-    int reportInterval = 100;   // steps between progress lines
-    int timePrecision = 8;      // significant digits of time folder names
-    std::string stopAt = "endTime"; // endTime | steadyState (at endTime or as soon as the flow is steady)
-    double steadyTolerance = 1e-6;  // steadyState: max |∂u/∂t| / max |u| (1/time) below which the flow is steady
-};
 
 /// How a FlowCase is opened when not as controlDict says (the RL environment's way).
 struct FlowCaseOptions {
@@ -41,9 +31,9 @@ public:
     const PolyMesh& mesh() const { return *mesh_; }
     IncompressibleFlow& flow() { return *flow_; }
     const IncompressibleFlow& flow() const { return *flow_; }
-    const RunControl& control() const { return control_; }
+    const Time& time() const { return *time_; }
+    /// The time the case started from (controlDict's startFrom, or FlowCaseOptions::startTime).
     double startTime() const { return startTime_; }
-    long stepsToRun() const;
 
     /// One time step followed by the function objects.
     void advance();
@@ -62,7 +52,7 @@ public:
     /// The first forceCoeffs function of controlDict: its name and settings (nullopt if none).
     const std::optional<std::pair<std::string, ForceCoeffsSettings>>& forceSettings() const { return forceSettings_; }
     /// The current flow as function objects and controllers see it (at `time`, default now).
-    FlowView view() const { return view(flow_->time()); }
+    FlowView view() const { return view(time_->value()); }
     FlowView view(double time) const;
     /// The settings as resolved, for the banner.
     std::vector<std::string> describe() const;
@@ -71,7 +61,7 @@ private:
     void executeFunctionObjects();
 
     CaseDirectory case_;
-    RunControl control_;
+    std::unique_ptr<Time> time_; // before flow_, which refers to it
     std::unique_ptr<PolyMesh> mesh_;
     std::unique_ptr<IncompressibleFlow> flow_;
     std::vector<std::unique_ptr<FunctionObject>> functions_;

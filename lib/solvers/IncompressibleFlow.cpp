@@ -17,10 +17,11 @@ double IncompressibleFlow::nonOrthFlux(Label f, const CellGradients& grad, int c
     return geo_.nonOrthCorrection()[f].dot(w * gP + (1.0 - w) * gN);
 }
 
-IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolField p,
+IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, Time& time, VolField U, VolField p,
                                        const IncompressibleFlowSettings& settings)
-    : mesh_(mesh), geo_(mesh), settings_(settings), U_(std::move(U)), p_(std::move(p)),
-      dp_("dp", mesh, 1, p_.dimensions()), pressureNow_("p", mesh, 1, p_.dimensions()), phi_(Eigen::VectorXd::Zero(mesh.nFaces())), reconstruction_(geo_) {
+    : mesh_(mesh), time_(time), geo_(mesh), settings_(settings), U_(std::move(U)), p_(std::move(p)),
+      dp_("dp", mesh, 1, p_.dimensions()), pressureNow_("p", mesh, 1, p_.dimensions()),
+      phi_(Eigen::VectorXd::Zero(mesh.nFaces())), reconstruction_(geo_) {
     if (U_.nComponents() != 3 || p_.nComponents() != 1)
         throw Error("IncompressibleFlow: U must be a vector field and p a scalar field");
     if (settings_.fluxInterpolation != "consistent" && settings_.fluxInterpolation != "timeStepScaled")
@@ -88,7 +89,7 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, VolField U, VolFiel
     faceCorrection_.setZero(mesh.nFaces());
 
     buildMatrices();
-    setTime(time_, timeIndex_);
+    updateBoundaries();
 }
 
 void IncompressibleFlow::evaluateVelocityBoundary() {
@@ -132,7 +133,7 @@ void IncompressibleFlow::updatePressureForce() {
 
 void IncompressibleFlow::buildMatrices() {
     const Label n = mesh_.nCells();
-    const double dt = settings_.deltaT;
+    const double dt = time_.deltaT();
     const Eigen::Map<const Eigen::VectorXd> V(mesh_.cellVolumes().data(), n);
 
     // Velocity: components with identical boundary weights share one factorisation.
@@ -222,21 +223,15 @@ std::string IncompressibleFlow::describeSolvers() const {
 }
 
 void IncompressibleFlow::setTime(double t, long index) {
-    setClock(t, index);
-    U_.updateBoundary(time_);
-    evaluateVelocityBoundary();
-    p_.updateBoundary(time_);
-    evaluatePressureBoundary();
+    time_.setTime(t, index);
+    updateBoundaries();
 }
 
-void IncompressibleFlow::setClock(double t, long index) {
-    time_ = t;
-    timeIndex_ = index;
-    // The step times are origin + index Δt, so that a restart (or a restored state) evaluates
-    // time-dependent conditions at the same times, to the bit, as the run that wrote it.
-    timeOrigin_ = t - static_cast<double>(index) * settings_.deltaT;
-    if (std::abs(timeOrigin_) <= 1e-9 * settings_.deltaT)
-        timeOrigin_ = 0.0;
+void IncompressibleFlow::updateBoundaries() {
+    U_.updateBoundary(time_.value());
+    evaluateVelocityBoundary();
+    p_.updateBoundary(time_.value());
+    evaluatePressureBoundary();
 }
 
 void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
@@ -373,7 +368,7 @@ void IncompressibleFlow::explicitFaceTermsFor(std::size_t nComponents) {
 
 void IncompressibleFlow::predictVelocity() {
     const Label n = mesh_.nCells();
-    const double dt = settings_.deltaT, nu = settings_.nu;
+    const double dt = time_.deltaT(), nu = settings_.nu;
     const auto& V = mesh_.cellVolumes();
 
     // Explicit terms at tⁿ: convection (Adams–Bashforth) and half the diffusion.
@@ -407,7 +402,7 @@ void IncompressibleFlow::predictVelocity() {
     }
 
     // Boundary values at tⁿ⁺¹ enter the implicit half.
-    U_.updateBoundary(nextTime());
+    U_.updateBoundary(time_.nextValue());
     const auto& own = mesh_.owner();
     const auto& a = geo_.deltaCoeffs();
     for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi) {
@@ -473,7 +468,7 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
     const Label nI = mesh_.nInternalFaces();
     const auto& S = mesh_.faceAreas();
     const auto& w = geo_.weights();
-    const double dt = settings_.deltaT;
+    const double dt = time_.deltaT();
 
     // u* on the boundary; where it is extrapolated off the face normal, along t with ∇uⁿ for ∇u*
     // (they differ by O(Δt) in a term of O(h)): copying u*_P instead puts an O(h) error into the
@@ -563,7 +558,7 @@ void IncompressibleFlow::addNonOrthogonalPart(Eigen::VectorXd& rhs, const CellGr
 
 void IncompressibleFlow::solvePressureCorrection(bool predictNonOrthogonal) {
     ScopedTimer t(timers_["pressure solve"]);
-    const double dt = settings_.deltaT;
+    const double dt = time_.deltaT();
     const int nCorr = geo_.isOrthogonal() ? 0 : settings_.nNonOrthogonalCorrectors;
 
     // A δp = −∇·φ*/Δt, the compact part first; then each corrector adds Σ_f k_f·(∇δp)_f of the
@@ -591,7 +586,7 @@ void IncompressibleFlow::solvePressureCorrection(bool predictNonOrthogonal) {
 
 void IncompressibleFlow::correct(bool updatePressure) {
     ScopedTimer t(timers_["correct"]);
-    const double dt = settings_.deltaT;
+    const double dt = time_.deltaT();
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
@@ -633,7 +628,7 @@ void IncompressibleFlow::correct(bool updatePressure) {
 
     if (updatePressure) {
         p_.cells().col(0) += dp.col(0);
-        p_.updateBoundary(nextTime());
+        p_.updateBoundary(time_.nextValue());
         evaluatePressureBoundary();
     }
 }
@@ -643,7 +638,7 @@ void IncompressibleFlow::checkDivergence() {
     const auto& V = mesh_.cellVolumes();
     const Eigen::VectorXd& sumPhi = sumAbsPhi_; // both from correct()
     const Eigen::VectorXd& net = netPhi_;
-    const double dt = settings_.deltaT;
+    const double dt = time_.deltaT();
     double coMax = 0.0, coSum = 0.0, contErr = 0.0;
     Label worst = 0;
     for (Label c = 0; c < n; ++c) {
@@ -674,14 +669,15 @@ void IncompressibleFlow::checkDivergence() {
                 break;
             }
         const Vector& xb = mesh_.cellCentres()[bad];
-        throw DivergenceError(fmt::format("time {:g} (step {}): {} is not a number in cell {} at ({:g} {:g} {:g})",
-                                          time_, timeIndex_, nanU ? "U" : "p", bad, xb.x(), xb.y(), xb.z()));
+        throw DivergenceError(
+            fmt::format("time {:g} (step {}): {} is not a number in cell {} at ({:g} {:g} {:g})",
+                        time_.value(), time_.timeIndex(), nanU ? "U" : "p", bad, xb.x(), xb.y(), xb.z()));
     }
     if (!(coMax <= settings_.maxCourant))
-        throw DivergenceError(fmt::format("time {:g} (step {}): Courant number {:g} in cell {} at ({:g} {:g} {:g}) "
-                                          "exceeds maxCourant {:g}",
-                                          time_, timeIndex_, coMax, worst, x.x(), x.y(), x.z(),
-                                          settings_.maxCourant));
+        throw DivergenceError(fmt::format(
+            "time {:g} (step {}): Courant number {:g} in cell {} at ({:g} {:g} {:g}) "
+            "exceeds maxCourant {:g}",
+            time_.value(), time_.timeIndex(), coMax, worst, x.x(), x.y(), x.z(), settings_.maxCourant));
 }
 
 const StepReport& IncompressibleFlow::advance() {
@@ -693,8 +689,7 @@ const StepReport& IncompressibleFlow::advance() {
     pressureNowCurrent_ = false;
     convOld_.swap(conv_); // conv_ is recomputed from scratch next step
     haveOld_ = true;
-    ++timeIndex_;
-    time_ = timeOrigin_ + static_cast<double>(timeIndex_) * settings_.deltaT;
+    time_.increment();
     {
         ScopedTimer t(timers_["checks"]);
         checkDivergence();
@@ -703,7 +698,7 @@ const StepReport& IncompressibleFlow::advance() {
 }
 
 void IncompressibleFlow::initialiseFluxes() {
-    U_.updateBoundary(time_);
+    U_.updateBoundary(time_.value());
     evaluateVelocityBoundary(); // U may have been set since setTime
     Ustar_ = U_.cells();
     gradP_.setZero(mesh_.nCells(), 3); // project without pressure smoothing
@@ -712,20 +707,20 @@ void IncompressibleFlow::initialiseFluxes() {
     const Eigen::MatrixXd pSave = p_.cells();
     p_.cells().setZero();
     p_.boundary().setZero();
-    --timeIndex_; // correct() evaluates the conditions at the next step's time
+    // None of the three reads the clock (correct(false) leaves p and its conditions alone).
     computePredictedFluxes(false);
     solvePressureCorrection(false);
     correct(false);
     previousIncrement_ = false; // that δp projected a field, it is no pressure increment
     pressureNowCurrent_ = false;
-    ++timeIndex_;
     p_.cells() = pSave;
     evaluatePressureBoundary(); // its boundary values and gradP_, zeroed for the projection
 }
 
 FlowState IncompressibleFlow::saveState() const {
-    return FlowState{U_.cells(), U_.boundary(), p_.cells(), p_.boundary(), phi_,       convOld_,  haveOld_,
-                     gradU_,     gradP_,       dp_.cells(), previousIncrement_, time_, timeIndex_};
+    return FlowState{U_.cells(),         U_.boundary(), p_.cells(),       p_.boundary(), phi_,
+                     convOld_,           haveOld_,      gradU_,           gradP_,        dp_.cells(),
+                     previousIncrement_, time_.value(), time_.timeIndex()};
 }
 
 void IncompressibleFlow::restoreState(const FlowState& s) {
@@ -747,7 +742,7 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
         dp_.evaluateBoundary();
     }
     pressureNowCurrent_ = false;
-    setClock(s.time, s.timeIndex);
+    time_.setTime(s.time, s.timeIndex);
     fluxSumsCurrent_ = false;
 }
 

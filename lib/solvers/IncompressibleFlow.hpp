@@ -47,6 +47,8 @@
 // The boundary values of U, p and δp are evaluated together with their cell gradients
 // (BoundaryConsistentGradient), so zero-gradient faces off their cells' normals (prisms) stay
 // second order.
+// The clock is the case's Time (io/Time.hpp), which the caller owns and passes in: Δt is the Time's
+// (controlDict's in a case), and each step moves it, so that solver and runner read one index and one time.
 #include <memory>
 #include <string>
 
@@ -57,13 +59,13 @@
 #include "finiteVolume/FvGeometry.hpp"
 #include "finiteVolume/Gradient.hpp"
 #include "finiteVolume/QuadraticFit.hpp"
+#include "io/Time.hpp"
 #include "linalg/LinearSolver.hpp"
 
 namespace dfdrl {
 
 struct IncompressibleFlowSettings {
     double nu = 1e-3;
-    double deltaT = 5e-4;
     ConvectionScheme convection;       // linear (default), linearUpwind, LUST, limitedLinearV k
     GradientScheme gradient = GradientScheme::leastSquares;
     int nNonOrthogonalCorrectors = 0;  // extra pressure solves for the non-orthogonal correction
@@ -95,26 +97,26 @@ struct FlowState {
     CellGradients gradU, gradP;
     Eigen::MatrixXd pressureIncrement; // the last δp (the next step's non-orthogonal predictor)
     bool havePressureIncrement = false;
-    double time = 0.0;
+    double time = 0.0; // the Time's clock
     long timeIndex = 0;
 };
 
 class IncompressibleFlow {
 public:
-    /// U (3 components) and p (1 component) must have a condition on every non-empty patch.
-    IncompressibleFlow(const PolyMesh& mesh, VolField U, VolField p, const IncompressibleFlowSettings& settings);
+    /// U (3 components) and p (1 component) must have a condition on every non-empty patch.  `time`
+    /// must outlive the flow; the boundary values start at its current value.
+    IncompressibleFlow(const PolyMesh& mesh, Time& time, VolField U, VolField p,
+                       const IncompressibleFlowSettings& settings);
     IncompressibleFlow(const IncompressibleFlow&) = delete;
     IncompressibleFlow& operator=(const IncompressibleFlow&) = delete;
 
-    /// Advances one time step of size deltaT; throws DivergenceError on NaN or a runaway Courant number.
+    /// Advances one time step of Δt and increments the Time; throws DivergenceError on NaN or a runaway
+    /// Courant number.
     const StepReport& advance();
 
-    double time() const { return time_; }
-    /// tⁿ⁺¹, where the step being taken evaluates its boundary conditions.
-    double nextTime() const { return timeOrigin_ + static_cast<double>(timeIndex_ + 1) * settings_.deltaT; }
-    long timeIndex() const { return timeIndex_; }
+    const Time& time() const { return time_; }
+    /// Sets the Time to t, step `index`, and evaluates the boundary conditions there (a start).
     void setTime(double t, long index);
-    double deltaT() const { return settings_.deltaT; }
     const IncompressibleFlowSettings& settings() const { return settings_; }
 
     const PolyMesh& mesh() const { return mesh_; }
@@ -159,8 +161,8 @@ public:
     /// (a control signal was set), so that the next step starts from them.
     void boundaryConditionsChanged() { evaluateVelocityBoundary(); }
 
-    /// A copy of the state (fields, fluxes, the time-integration history), and its restoration.
-    /// The boundary conditions' own parameters (e.g. a jet amplitude) are not part of it.
+    /// A copy of the state (fields, fluxes, the time-integration history, the Time's clock), and its
+    /// restoration.  The boundary conditions' own parameters (e.g. a jet amplitude) are not part of it.
     FlowState saveState() const;
     void restoreState(const FlowState& state);
 
@@ -188,6 +190,8 @@ private:
     void evaluateVelocityBoundary();
     // The same for p and gradP_ = ∇p, whenever p changes (and updatePressureForce()).
     void evaluatePressureBoundary();
+    // Both fields' boundary conditions at the Time's value, then the two above (a start).
+    void updateBoundaries();
     // G_f(p) and the cells' pressure gradient from them, R(G(p)) (consistent; ∇p for timeStepScaled).
     void updatePressureForce();
     // The cells' pressure gradient: R(G(p)) with consistent fluxes, the least-squares ∇p otherwise.
@@ -207,6 +211,7 @@ private:
     void explicitFaceTermsFor(std::size_t nComponents);
 
     const PolyMesh& mesh_;
+    Time& time_;
     FvGeometry geo_;
     IncompressibleFlowSettings settings_;
     VolField U_;
@@ -215,11 +220,6 @@ private:
     mutable VolField pressureNow_;            // pressureAtVelocityTime(), made when asked for
     mutable bool pressureNowCurrent_ = false; // it belongs to p_ and dp_ as they are
     Eigen::VectorXd phi_;
-
-    double time_ = 0.0;
-    long timeIndex_ = 0;
-    double timeOrigin_ = 0.0; // the step times are timeOrigin_ + index Δt (setClock)
-    void setClock(double t, long index);
 
     bool haveOld_ = false; // convOld_ holds C(uⁿ⁻¹)
 

@@ -374,8 +374,8 @@ std::vector<double> runCylinder(const PolyMesh& mesh, bool jets, double A, int n
     }
     IncompressibleFlowSettings settings;
     settings.nu = 1e-3;
-    settings.deltaT = 5e-4;
-    IncompressibleFlow flow(mesh, std::move(U), std::move(p), settings);
+    Time time(5e-4);
+    IncompressibleFlow flow(mesh, time, std::move(U), std::move(p), settings);
     flow.initialiseFluxes();
     std::vector<double> errors;
     for (int n = 0; n < nSteps; ++n)

@@ -21,8 +21,9 @@ inline BoxMeshSettings channelMesh(int ny, double distortion, bool triangles) {
     return s;
 }
 
-/// The flow with inlet peak velocity Um; call initialiseFluxes() before advancing.
-inline std::unique_ptr<IncompressibleFlow> channelFlow(const PolyMesh& mesh, double Um, double nu, double dt) {
+/// The flow with inlet peak velocity Um, stepping `time`; call initialiseFluxes() before advancing.
+inline std::unique_ptr<IncompressibleFlow> channelFlow(const PolyMesh& mesh, Time& time, double Um,
+                                                       double nu) {
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
     const Label left = mesh.findPatch("left"), right = mesh.findPatch("right");
@@ -37,8 +38,7 @@ inline std::unique_ptr<IncompressibleFlow> channelFlow(const PolyMesh& mesh, dou
     }
     IncompressibleFlowSettings settings;
     settings.nu = nu;
-    settings.deltaT = dt;
-    return std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
+    return std::make_unique<IncompressibleFlow>(mesh, time, std::move(U), std::move(p), settings);
 }
 
 } // namespace dfdrl::test

@@ -12,17 +12,23 @@ using namespace dfdrl;
 
 namespace {
 
-std::unique_ptr<IncompressibleFlow> channelFlow(double Um, double deltaT) {
-    static const PolyMesh mesh = buildBoxMesh(test::channelMesh(8, 0.0, false));
-    auto flow = test::channelFlow(mesh, Um, 0.1, deltaT);
-    flow->initialiseFluxes();
-    return flow;
-}
+struct Channel {
+    Channel(double Um, double deltaT) : time(deltaT), flow(test::channelFlow(mesh(), time, Um, 0.1)) {
+        flow->initialiseFluxes();
+    }
+    static const PolyMesh& mesh() {
+        static const PolyMesh m = buildBoxMesh(test::channelMesh(8, 0.0, false));
+        return m;
+    }
+    Time time;
+    std::unique_ptr<IncompressibleFlow> flow;
+};
 
 } // namespace
 
 TEST(Divergence, CourantNumberAboveTheLimitStopsTheRun) {
-    auto flow = channelFlow(100.0, 0.01); // Courant number ≈ 100 · 0.01 · 8 = 8 > 5
+    Channel channel(100.0, 0.01); // Courant number ≈ 100 · 0.01 · 8 = 8 > 5
+    auto& flow = channel.flow;
     const std::string message = test::errorOf<DivergenceError>([&] { flow->advance(); });
     EXPECT_NE(message.find("time 0.01 (step 1)"), std::string::npos) << message;
     EXPECT_NE(message.find("exceeds maxCourant 5"), std::string::npos) << message;
@@ -30,7 +36,8 @@ TEST(Divergence, CourantNumberAboveTheLimitStopsTheRun) {
 }
 
 TEST(Divergence, NotANumberNamesTheFieldAndACell) {
-    auto flow = channelFlow(1.0, 0.01);
+    Channel channel(1.0, 0.01);
+    auto& flow = channel.flow;
     flow->advance();
     flow->U().cells()(37, 0) = std::numeric_limits<double>::quiet_NaN();
     const std::string message = test::errorOf<DivergenceError>([&] { flow->advance(); });
@@ -40,7 +47,8 @@ TEST(Divergence, NotANumberNamesTheFieldAndACell) {
 }
 
 TEST(Divergence, AStableRunReportsItsCourantNumber) {
-    auto flow = channelFlow(1.0, 0.01);
+    Channel channel(1.0, 0.01);
+    auto& flow = channel.flow;
     const StepReport& report = flow->advance();
     EXPECT_GT(report.courantMax, 0.01);
     EXPECT_LT(report.courantMax, 1.0);

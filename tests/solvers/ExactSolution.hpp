@@ -42,7 +42,7 @@ inline double maxVelocityError(const IncompressibleFlow& flow, const VelocityFie
     double error = 0.0;
     for (Label c = 0; c < flow.mesh().nCells(); ++c) {
         const Vector u = flow.U().cells().row(c).transpose();
-        error = std::max(error, (u - exact(flow.mesh().cellCentres()[c], flow.time())).norm());
+        error = std::max(error, (u - exact(flow.mesh().cellCentres()[c], flow.time().value())).norm());
     }
     return error;
 }

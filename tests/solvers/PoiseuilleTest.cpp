@@ -27,7 +27,8 @@ struct ChannelResult {
 ChannelResult runChannel(int ny, double distortion, bool triangles) {
     const Channel ch(test::channelMesh(ny, distortion, triangles));
     const double Um = 1.0, nu = 0.1, H = 1.0;
-    auto flow = test::channelFlow(ch.mesh, Um, nu, 0.1 / ny);
+    Time time(0.1 / ny);
+    auto flow = test::channelFlow(ch.mesh, time, Um, nu);
     for (int i = 0; i < 200 * ny; ++i) // t = 20: the slowest mode has decayed by e^-20
         flow->advance();
     ChannelResult r{0.0, 0.0, flow->lastStep().continuityError};
@@ -68,7 +69,8 @@ TEST(Poiseuille, SecondOrderOnPrisms) { expectSecondOrder(0.0, true); }
 // table's Um at the new time times the parabola, and the flow through the channel follows it.
 TEST(TimeVaryingInlet, InletFacesFollowTheTableEveryStep) {
     const PolyMesh mesh = buildBoxMesh(test::channelMesh(8, 0.0, false));
-    auto flow = test::channelFlow(mesh, 1.0, 0.1, 0.01);
+    Time time(0.01);
+    auto flow = test::channelFlow(mesh, time, 1.0, 0.1);
     const Label left = mesh.findPatch("left");
     const foam::Dict d = foam::Dict::parse("Um table ((0 0.5) (0.1 1.5) (1 1.5));", "0/U");
     flow->U().setCondition(left, std::make_unique<ParabolicInletCondition>(mesh, left, readTimeFunction(d, "Um", 1)));
@@ -78,7 +80,7 @@ TEST(TimeVaryingInlet, InletFacesFollowTheTableEveryStep) {
     const Label first = mesh.patches()[left].start - mesh.nInternalFaces();
     for (int step = 1; step <= 15; ++step) {
         flow->advance();
-        const double t = flow->time(), Um = t < 0.1 ? 0.5 + 10.0 * t : 1.5;
+        const double t = time.value(), Um = t < 0.1 ? 0.5 + 10.0 * t : 1.5;
         const Eigen::MatrixXd faces = flow->U().boundary().middleRows(first, unit.size());
         EXPECT_LT((faces - Um * unit.refValue()).cwiseAbs().maxCoeff(), 1e-14) << "step " << step;
         double inflow = 0.0, unitInflow = 0.0; // the flux through the inlet is Um times the unit profile's

@@ -45,8 +45,8 @@ double shearWaveError(int ny, bool triangles, double distortion) {
     test::setExactVelocity(U, exact);
     IncompressibleFlowSettings settings;
     settings.nu = nu;
-    settings.deltaT = 0.1 / ny; // as in the Poiseuille test; ν Δt / h² = 0.01 ny, far from where prisms go unstable
-    IncompressibleFlow flow(mesh, std::move(U), std::move(p), settings);
+    Time time(0.1 / ny); // as in the Poiseuille test; ν Δt / h² = 0.01 ny, far from where prisms go unstable
+    IncompressibleFlow flow(mesh, time, std::move(U), std::move(p), settings);
     flow.initialiseFluxes();
     for (int i = 0; i < 10 * ny; ++i)
         flow.advance();

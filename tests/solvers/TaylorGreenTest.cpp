@@ -31,12 +31,18 @@ test::VelocityField taylorGreen() {
     };
 }
 
+// A flow and the Time it steps, both on the heap: the flow refers to the Time, and the pair moves.
+struct FlowAndTime {
+    std::unique_ptr<Time> time;
+    std::unique_ptr<IncompressibleFlow> flow;
+    IncompressibleFlow* operator->() const { return flow.get(); }
+    IncompressibleFlow& operator*() const { return *flow; }
+};
+
 // The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), the settings' defaults otherwise.
-std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n, int refine,
-                                                    int nNonOrthogonalCorrectors = 0,
-                                                    const std::string& convection = "linear",
-                                                    double rhieChowScale = 1.0,
-                                                    const std::string& faceVelocity = "linear") {
+FlowAndTime taylorGreenFlow(const PolyMesh& mesh, int n, int refine, int nNonOrthogonalCorrectors = 0,
+                            const std::string& convection = "linear", double rhieChowScale = 1.0,
+                            const std::string& faceVelocity = "linear") {
     const test::VelocityField exact = taylorGreen();
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
@@ -48,17 +54,17 @@ std::unique_ptr<IncompressibleFlow> taylorGreenFlow(const PolyMesh& mesh, int n,
     test::setExactVelocity(U, exact);
     IncompressibleFlowSettings settings;
     settings.nu = nu;
-    settings.deltaT = 0.2 / (n * refine); // Courant number ≈ 0.2 / refine
+    auto time = std::make_unique<Time>(0.2 / (n * refine)); // Courant number ≈ 0.2 / refine
     settings.nNonOrthogonalCorrectors = nNonOrthogonalCorrectors;
     settings.convection = ConvectionScheme::parse(convection);
     settings.rhieChowScale = rhieChowScale;
     settings.faceVelocity = faceVelocity;
-    auto flow = std::make_unique<IncompressibleFlow>(mesh, std::move(U), std::move(p), settings);
+    auto flow = std::make_unique<IncompressibleFlow>(mesh, *time, std::move(U), std::move(p), settings);
     flow->initialiseFluxes();
-    const int steps = static_cast<int>(std::lround(0.5 / settings.deltaT));
+    const int steps = static_cast<int>(std::lround(0.5 / time->deltaT()));
     for (int i = 0; i < steps; ++i)
         flow->advance();
-    return flow;
+    return {std::move(time), std::move(flow)};
 }
 
 PolyMesh box(int n, bool triangles, double distortion) {
@@ -110,7 +116,8 @@ std::pair<double, double> wallAndInteriorErrors(int n, bool triangles, double rh
     long nWall = 0, nInterior = 0;
     for (Label c = 0; c < mesh.nCells(); ++c) {
         const Vector& x = mesh.cellCentres()[c];
-        const double e = (Vector(flow->U().cells().row(c).transpose()) - exact(x, flow->time())).norm();
+        const double e =
+            (Vector(flow->U().cells().row(c).transpose()) - exact(x, flow->time().value())).norm();
         if (0.5 - std::max(std::abs(x.x()), std::abs(x.y())) < 2.0 / n) {
             wall += e;
             ++nWall;
