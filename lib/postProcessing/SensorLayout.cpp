@@ -255,7 +255,8 @@ Vector nearestOnSegment(const Vector& x, const Vector& a, const Vector& b) {
 }
 
 /// The point of triangle abc nearest to x: x's projection onto the triangle's plane if it falls
-/// inside (all three barycentric weights non-negative), else the nearest point of its edges.
+/// inside (all three barycentric weights non-negative), else the nearest point of its edges.  The
+/// projection is taken as the vertices' weighted sum, so that it lies exactly on an axis-aligned face.
 Vector nearestOnTriangle(const Vector& x, const Vector& a, const Vector& b, const Vector& c) {
     const Vector n = (b - a).cross(c - a);
     const double area2 = n.squaredNorm();
@@ -266,7 +267,7 @@ Vector nearestOnTriangle(const Vector& x, const Vector& a, const Vector& b, cons
         const double wb = (a - c).cross(p - c).dot(n) / area2;
         const double wc = 1.0 - wa - wb;
         if (wa >= 0.0 && wb >= 0.0 && wc >= 0.0)
-            return p;
+            return wa * a + wb * b + wc * c;
     }
     Vector best = nearestOnSegment(x, a, b);
     for (const Vector& y : {nearestOnSegment(x, b, c), nearestOnSegment(x, c, a)})
