@@ -10,6 +10,9 @@ foreach(d ${test_dirs})
     continue()
   endif()
   get_filename_component(group ${d} NAME)
+  if(group STREQUAL "plugins") # libraries for controlDict's `libs`, built below
+    continue()
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${d}/*.cpp)
   if(NOT sources)
     continue()
@@ -84,3 +87,11 @@ add_test(NAME layering.flowSolverLinksNoRL
   COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:cylinderFoamDRL> -DFLOW_LIBRARY=$<TARGET_FILE:dfdrl>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/checkFlowSolverLinks.cmake)
 set_tests_properties(layering.flowSolverLinksNoRL PROPERTIES LABELS fast)
+
+# A library as a user writes one for controlDict's `libs` (tests/apps/CaseLibrariesTest.cpp), built
+# beside libdfdrl.so, where loadLibrary looks first.
+add_library(dfdrlTestStepCounter SHARED plugins/StepCounterLibrary.cpp)
+target_link_libraries(dfdrlTestStepCounter PRIVATE dfdrl)
+set_target_properties(dfdrlTestStepCounter PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+add_dependencies(test_apps dfdrlTestStepCounter)
+

@@ -22,11 +22,18 @@ std::filesystem::path ownFolder() {
 
 void loadLibrary(const std::string& name, const SourceLocation& where) {
     static std::mutex mutex;
-    static std::set<std::string> loaded;
+    static std::set<std::string> loaded; // by file name
+    // "dfdrlRL" and OpenFOAM's spelling "libdfdrlRL.so" name the same library
+    if (name.empty() || name.find('/') != std::string::npos)
+        throw InputError(where, fmt::format("'{}' is not a library name (a name such as myConditions, or "
+                                            "libmyConditions.so, found beside libdfdrl.so or on "
+                                            "LD_LIBRARY_PATH)",
+                                            name));
+    const bool spelledAsFile = name.starts_with("lib") && name.ends_with(".so");
+    const std::string file = spelledAsFile ? name : "lib" + name + ".so";
     const std::lock_guard<std::mutex> lock(mutex);
-    if (loaded.count(name) > 0)
+    if (loaded.count(file) > 0)
         return;
-    const std::string file = "lib" + name + ".so";
     const std::filesystem::path beside = ownFolder() / file;
     void* handle = std::filesystem::exists(beside) ? dlopen(beside.c_str(), RTLD_NOW | RTLD_GLOBAL)
                                                    : dlopen(file.c_str(), RTLD_NOW | RTLD_GLOBAL);
@@ -41,7 +48,7 @@ void loadLibrary(const std::string& name, const SourceLocation& where) {
         throw InputError(
             where, fmt::format("the library {} has no dfdrlRegisterLibrary(): not a dfdrl library", file));
     registration();
-    loaded.insert(name);
+    loaded.insert(file);
 }
 
 } // namespace dfdrl

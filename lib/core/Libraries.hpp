@@ -1,7 +1,8 @@
 #pragma once
 // Libraries loaded by a running application (dlopen), as OpenFOAM loads the `libs` of a case: the
 // flow solver links only the flow library and loads the RL library when a case asks for a trained
-// controller.  A library is named without prefix and suffix ("dfdrlRL" is libdfdrlRL.so) and is
+// controller, and loads the libraries a case lists in controlDict's `libs`.  A library is named
+// without prefix and suffix ("dfdrlRL" is libdfdrlRL.so) or as its file (libdfdrlRL.so), and is
 // looked for beside libdfdrl.so first (so a build or an install loads its own copy), then where the
 // dynamic loader looks.  Once loaded, its `extern "C" void dfdrlRegisterLibrary()` adds what it
 // provides to the registries; loading a library twice, or one the program already links, registers

@@ -1,5 +1,7 @@
 #include "run/FlowCase.hpp"
 
+#include "core/Libraries.hpp"
+
 #include <utility>
 
 #include "core/Log.hpp"
@@ -63,6 +65,11 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd) {
 
 FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& options) : case_(dir) {
     const Dictionary controlDict = Dictionary::readFile(case_.system("controlDict"));
+    // The case's own libraries (OpenFOAM's `libs`), before anything is chosen by name: what they
+    // register (boundary conditions, function objects, controllers) is then selectable like the rest.
+    if (controlDict.has("libs"))
+        for (const std::string& library : controlDict.get<std::vector<std::string>>("libs"))
+            loadLibrary(library, controlDict.location("libs"));
     time_ = std::make_unique<Time>(Time::read(controlDict));
     const IncompressibleFlowSettings settings = readFlowSettings(case_);
 
