@@ -14,7 +14,7 @@ using namespace dfdrl::test;
 
 namespace {
 
-/// The coarse tutorial run for 20 steps with a `stepCounter` function object and controlDict's `libs`.
+/// The coarse tutorial to t = 0.2 (400 steps) with a `stepCounter` function object and controlDict's `libs`.
 fs::path caseWithLibrary(const std::string& name, const std::string& libs) {
     RunResult mesh;
     const fs::path dir = coarseTutorialCopy(name, mesh);
