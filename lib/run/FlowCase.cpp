@@ -1,9 +1,8 @@
 #include "run/FlowCase.hpp"
 
-#include "core/Libraries.hpp"
-
 #include <utility>
 
+#include "core/Libraries.hpp"
 #include "core/Log.hpp"
 #include "finiteVolume/FieldIO.hpp"
 #include "io/Dictionary.hpp"
