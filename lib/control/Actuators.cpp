@@ -158,8 +158,14 @@ ControlReport Actuator::report(double referenceVelocity, double referenceLength)
 }
 
 Actuators::Actuators(IncompressibleFlow& flow, const ActuationSettings& settings) : flow_(flow) {
-    for (const ActuatorSettings& s : settings.actuators)
+    const auto& patches = flow.mesh().patches();
+    for (const ActuatorSettings& s : settings.actuators) {
         actuators_.emplace_back(flow.U(), s);
+        for (const std::string& name : actuators_.back().patches())
+            for (Label p = 0; p < static_cast<Label>(patches.size()); ++p)
+                if (patches[p].name == name)
+                    patchIds_.push_back(p);
+    }
 }
 
 void Actuators::setAction(const Eigen::Ref<const Eigen::VectorXd>& action) {
@@ -178,14 +184,14 @@ Eigen::VectorXd Actuators::action() const {
 void Actuators::advance() {
     for (Actuator& a : actuators_)
         a.advance();
-    flow_.boundaryConditionsChanged();
+    flow_.boundaryConditionsChanged(patchIds_);
 }
 
 void Actuators::reset(const Eigen::Ref<const Eigen::VectorXd>& amplitudes) {
     DFDRL_ASSERT(amplitudes.size() == size());
     for (int k = 0; k < size(); ++k)
         actuators_[k].reset(amplitudes[k]);
-    flow_.boundaryConditionsChanged();
+    flow_.boundaryConditionsChanged(patchIds_);
 }
 
 Eigen::VectorXd Actuators::amplitudes() const {

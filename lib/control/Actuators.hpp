@@ -137,6 +137,7 @@ public:
 private:
     IncompressibleFlow& flow_;
     std::vector<Actuator> actuators_;
+    std::vector<Label> patchIds_; // every actuator's patches: those whose values change
 };
 
 } // namespace dfdrl

@@ -1,5 +1,6 @@
 #include "finiteVolume/Gradient.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
@@ -23,9 +24,11 @@ namespace {
 // dirs, gathered cell by cell: each row is written once, with no zeroing pass and no scatter.
 // W is the stencil width (0: the mesh's, at run time); with it known at compile time the loop
 // over a cell's neighbours unrolls and has no data-dependent branch (1.6-1.9x faster on gridII).
+// The rows are those of cells[0 .. count), or of every cell when cells is null; a row is the same
+// to the bit either way.
 template <int NC, int ND, int W>
 void gatherStencil(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool* resolved, const int* dirs,
-                   double* g) {
+                   const Label* cells, Label count, double* g) {
     const int width = W > 0 ? W : geo.lsWidth();
     const Label* nb = geo.lsNeighbours().data();
     const double* coef[ND];
@@ -35,7 +38,8 @@ void gatherStencil(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool
     const double* values[NC];
     for (int c = 0; c < NC; ++c)
         values[c] = phi.data() + c * n;
-    for (Label P = 0; P < n; ++P) {
+    for (Label i = 0; i < count; ++i) {
+        const Label P = cells ? cells[i] : i;
         double sum[NC][ND] = {};
         double phiP[NC];
         for (int c = 0; c < NC; ++c)
@@ -62,30 +66,66 @@ void gatherStencil(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool
 // The kernel for the mesh's stencil width and number of resolved directions.
 template <int NC, int ND>
 void gatherForWidth(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool* resolved, const int* dirs,
-                    double* g) {
+                    const Label* cells, Label count, double* g) {
     switch (geo.lsWidth()) { // triangles, quadrilaterals, tetrahedra and prisms, hexahedra
     case 3:
-        return gatherStencil<NC, ND, 3>(geo, phi, resolved, dirs, g);
+        return gatherStencil<NC, ND, 3>(geo, phi, resolved, dirs, cells, count, g);
     case 4:
-        return gatherStencil<NC, ND, 4>(geo, phi, resolved, dirs, g);
+        return gatherStencil<NC, ND, 4>(geo, phi, resolved, dirs, cells, count, g);
     case 5:
-        return gatherStencil<NC, ND, 5>(geo, phi, resolved, dirs, g);
+        return gatherStencil<NC, ND, 5>(geo, phi, resolved, dirs, cells, count, g);
     case 6:
-        return gatherStencil<NC, ND, 6>(geo, phi, resolved, dirs, g);
+        return gatherStencil<NC, ND, 6>(geo, phi, resolved, dirs, cells, count, g);
     default:
-        return gatherStencil<NC, ND, 0>(geo, phi, resolved, dirs, g);
+        return gatherStencil<NC, ND, 0>(geo, phi, resolved, dirs, cells, count, g);
     }
 }
 
 template <int NC>
 void gatherLeastSquares(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool* resolved, const int* dirs,
-                        int nd, double* g) {
+                        int nd, const Label* cells, Label count, double* g) {
     if (nd == 1)
-        gatherForWidth<NC, 1>(geo, phi, resolved, dirs, g);
+        gatherForWidth<NC, 1>(geo, phi, resolved, dirs, cells, count, g);
     else if (nd == 2)
-        gatherForWidth<NC, 2>(geo, phi, resolved, dirs, g);
+        gatherForWidth<NC, 2>(geo, phi, resolved, dirs, cells, count, g);
     else
-        gatherForWidth<NC, 3>(geo, phi, resolved, dirs, g);
+        gatherForWidth<NC, 3>(geo, phi, resolved, dirs, cells, count, g);
+}
+
+// The least-squares gradient rows of cells[0 .. count) (all cells when cells is null); boundary faces
+// add their part in the order of `faces` (indices into activeBoundaryFaces(), ascending; all when null).
+void leastSquaresRows(const FvGeometry& geo, const VolField& field, const Label* cells, Label count,
+                      const std::vector<std::size_t>* faces, CellGradients& grad) {
+    const PolyMesh& mesh = geo.mesh();
+    const int nc = field.nComponents();
+    const Eigen::MatrixXd& phi = field.cells();
+    const Eigen::MatrixXd& phiB = field.boundary();
+    const Label nI = mesh.nInternalFaces();
+    // Vector components along directions the mesh does not resolve (z in 2D) stay zero.
+    assert(nc == 1 || nc == 3);
+    bool resolved[3];
+    for (int c = 0; c < nc; ++c)
+        resolved[c] = nc == 1 || mesh.solutionDirections()[c];
+    double* g = grad.data(); // row-major: cell P's gradient of component c at g + P·3nc + 3c
+    const int stride = 3 * nc;
+    int dirs[3], nd = 0;
+    for (int d = 0; d < 3; ++d)
+        if (mesh.solutionDirections()[d])
+            dirs[nd++] = d;
+    if (nc == 1)
+        gatherLeastSquares<1>(geo, phi, resolved, dirs, nd, cells, count, g);
+    else
+        gatherLeastSquares<3>(geo, phi, resolved, dirs, nd, cells, count, g);
+    const auto& active = geo.activeBoundaryFaces();
+    const auto& cB = geo.lsBoundary();
+    const std::size_t nFaces = faces ? faces->size() : active.size();
+    for (std::size_t j = 0; j < nFaces; ++j) {
+        const std::size_t i = faces ? (*faces)[j] : j;
+        const Label f = active[i].face, P = mesh.owner()[f];
+        for (int c = 0; c < nc; ++c)
+            if (resolved[c])
+                Eigen::Map<Vector>(g + P * stride + 3 * c) += cB[i] * (phiB(f - nI, c) - phi(P, c));
+    }
 }
 
 } // namespace
@@ -100,30 +140,8 @@ void cellGradient(const FvGeometry& geo, const VolField& field, GradientScheme s
     const Label n = mesh.nCells(), nI = mesh.nInternalFaces();
 
     if (scheme == GradientScheme::leastSquares) {
-        // Vector components along directions the mesh does not resolve (z in 2D) stay zero.
-        assert(nc == 1 || nc == 3);
-        bool resolved[3];
-        for (int c = 0; c < nc; ++c)
-            resolved[c] = nc == 1 || mesh.solutionDirections()[c];
         grad.resize(n, 3 * nc);
-        double* g = grad.data(); // row-major: cell P's gradient of component c at g + P·3nc + 3c
-        const int stride = 3 * nc;
-        int dirs[3], nd = 0;
-        for (int d = 0; d < 3; ++d)
-            if (mesh.solutionDirections()[d])
-                dirs[nd++] = d;
-        if (nc == 1)
-            gatherLeastSquares<1>(geo, phi, resolved, dirs, nd, g);
-        else
-            gatherLeastSquares<3>(geo, phi, resolved, dirs, nd, g);
-        const auto& active = geo.activeBoundaryFaces();
-        const auto& cB = geo.lsBoundary();
-        for (std::size_t i = 0; i < active.size(); ++i) {
-            const Label f = active[i].face, P = own[f];
-            for (int c = 0; c < nc; ++c)
-                if (resolved[c])
-                    Eigen::Map<Vector>(g + P * stride + 3 * c) += cB[i] * (phiB(f - nI, c) - phi(P, c));
-        }
+        leastSquaresRows(geo, field, nullptr, n, nullptr, grad);
         return;
     }
 
@@ -200,19 +218,57 @@ BoundaryConsistentGradient::BoundaryConsistentGradient(const FvGeometry& geo, co
     }
 }
 
+void BoundaryConsistentGradient::correct(CellGradients& grad, const std::vector<std::size_t>* which) const {
+    const int nc = nComponents_;
+    const std::size_t count = which ? which->size() : cells_.size();
+    for (std::size_t j = 0; j < count; ++j) {
+        const std::size_t i = which ? (*which)[j] : j;
+        for (int c = 0; c < nc; ++c) {
+            Eigen::Map<Vector> g(grad.data() + cells_[i] * 3 * nc + 3 * c);
+            const Vector g0 = g;
+            g = inverse_[i * nc + c] * g0;
+        }
+    }
+}
+
 void BoundaryConsistentGradient::evaluate(VolField& field, CellGradients& grad) const {
     assert(field.nComponents() == nComponents_);
     field.evaluateBoundary();
     cellGradient(geo_, field, scheme_, grad);
     if (cells_.empty())
         return;
-    const int nc = nComponents_;
+    correct(grad, nullptr);
+    field.evaluateBoundary(&grad);
+}
+
+BoundaryConsistentGradient::Rows BoundaryConsistentGradient::rowsOf(const std::vector<Label>& patches) const {
+    const PolyMesh& mesh = geo_.mesh();
+    const auto& active = geo_.activeBoundaryFaces();
+    std::vector<char> owns(mesh.nCells(), 0);
+    for (const auto& b : active)
+        if (std::find(patches.begin(), patches.end(), b.patch) != patches.end())
+            owns[mesh.owner()[b.face]] = 1;
+    Rows rows;
+    for (Label P = 0; P < mesh.nCells(); ++P)
+        if (owns[P])
+            rows.cells.push_back(P);
+    for (std::size_t i = 0; i < active.size(); ++i)
+        if (owns[mesh.owner()[active[i].face]])
+            rows.faces.push_back(i);
     for (std::size_t i = 0; i < cells_.size(); ++i)
-        for (int c = 0; c < nc; ++c) {
-            Eigen::Map<Vector> g(grad.data() + cells_[i] * 3 * nc + 3 * c);
-            const Vector g0 = g;
-            g = inverse_[i * nc + c] * g0;
-        }
+        if (owns[cells_[i]])
+            rows.corrected.push_back(i);
+    return rows;
+}
+
+void BoundaryConsistentGradient::evaluateRows(VolField& field, CellGradients& grad, const Rows& rows) const {
+    if (scheme_ != GradientScheme::leastSquares || grad.rows() != geo_.nCells())
+        return evaluate(field, grad);
+    field.evaluateBoundary();
+    leastSquaresRows(geo_, field, rows.cells.data(), static_cast<Label>(rows.cells.size()), &rows.faces, grad);
+    if (cells_.empty())
+        return;
+    correct(grad, &rows.corrected);
     field.evaluateBoundary(&grad);
 }
 

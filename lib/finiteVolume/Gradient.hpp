@@ -40,7 +40,22 @@ public:
     /// Whether some boundary cell is corrected (false on meshes with no skewed boundary face).
     bool correctsAnyCell() const { return !cells_.empty(); }
 
+    /// The gradient rows that the values on some patches enter: those of the patches' owner cells.
+    struct Rows {
+        std::vector<Label> cells;           // ascending
+        std::vector<std::size_t> faces;     // their active boundary faces (activeBoundaryFaces() indices), ascending
+        std::vector<std::size_t> corrected; // the corrected cells among them (indices into cells_)
+    };
+    Rows rowsOf(const std::vector<Label>& patches) const;
+    /// evaluate() after only the conditions of rows' patches changed: the boundary values everywhere,
+    /// but the gradient of rows' cells only (a jet's few cells instead of the mesh).  The result is
+    /// evaluate()'s to the bit.  Gauss gradients are evaluated whole.
+    void evaluateRows(VolField& field, CellGradients& grad, const Rows& rows) const;
+
 private:
+    // g ← A_P g for the corrected cells cells_[i] listed (all when null).
+    void correct(CellGradients& grad, const std::vector<std::size_t>* which) const;
+
     const FvGeometry& geo_;
     GradientScheme scheme_;
     int nComponents_;

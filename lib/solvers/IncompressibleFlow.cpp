@@ -99,6 +99,16 @@ void IncompressibleFlow::evaluateVelocityBoundary() {
         U_.evaluateBoundary();
 }
 
+void IncompressibleFlow::boundaryConditionsChanged(const std::vector<Label>& patches) {
+    if (!keepVelocityGradient_)
+        return U_.evaluateBoundary();
+    if (patches != changedPatches_) {
+        changedRows_ = gradientU_->rowsOf(patches);
+        changedPatches_ = patches;
+    }
+    gradientU_->evaluateRows(U_, gradU_, changedRows_);
+}
+
 void IncompressibleFlow::evaluatePressureBoundary() {
     gradientP_->evaluate(p_, gradP_);
     updatePressureForce();

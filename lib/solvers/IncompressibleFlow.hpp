@@ -157,9 +157,10 @@ public:
     /// divergence with one projection; call after setting an initial U.
     void initialiseFluxes();
 
-    /// Re-evaluates the boundary values of U after its conditions changed outside a time step
-    /// (a control signal was set), so that the next step starts from them.
-    void boundaryConditionsChanged() { evaluateVelocityBoundary(); }
+    /// Re-evaluates the boundary values of U after the conditions of `patches` changed outside a time
+    /// step (a control signal was set), so that the next step starts from them.  Of ∇U only the rows
+    /// of the patches' cells are recomputed (the same values as a whole evaluation, to the bit).
+    void boundaryConditionsChanged(const std::vector<Label>& patches);
 
     /// A copy of the state (fields, fluxes, the time-integration history, the Time's clock), and its
     /// restoration.  The boundary conditions' own parameters (e.g. a jet amplitude) are not part of it.
@@ -232,6 +233,8 @@ private:
     Eigen::VectorXd fluxQuadrature_;             // q_f of uⁿ on the internal faces (quadratic)
     /// q_f of the current U (faceVelocity: quadratic).
     void updateFluxQuadrature();
+    std::vector<Label> changedPatches_;                // boundaryConditionsChanged's last patches,
+    BoundaryConsistentGradient::Rows changedRows_;      // and the rows of ∇U they enter
     bool keepVelocityGradient_ = false; // gradU_ is kept current with U (non-orthogonal or skewed boundary)
     bool skewedVelocityBoundary_ = false; // some extrapolated face of U is off its owner's normal
 

@@ -1,6 +1,8 @@
 // Cell gradients (finiteVolume/Gradient.hpp): least squares is exact for a linear field on any
 // mesh, boundary cells included, and leaves the directions a 2D mesh does not resolve at zero.
 // The meshes cover the stencil widths 3 (triangles), 4 (quadrilaterals), 5 (prisms), 6 (hexahedra).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "finiteVolume/Gradient.hpp"
@@ -134,4 +136,52 @@ TEST(BoundaryConsistentGradient, NothingToCorrectOnUniformHexes) {
     for (Label i = 0; i < 4; ++i)
         phi.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 1));
     EXPECT_FALSE(BoundaryConsistentGradient(geo, phi, GradientScheme::leastSquares).correctsAnyCell());
+}
+
+// After only some patches' values change (a jet's new amplitude), evaluateRows recomputes the rows of
+// their cells and gives what a whole evaluate gives, to the bit: on random prisms, whose corner cells
+// next to the changed patch are corrected ones (a zero-gradient face off their normal).
+TEST(BoundaryConsistentGradient, RowsOfChangedPatchesEqualAWholeEvaluation) {
+    const PolyMesh mesh = buildBoxMesh(test::randomPrisms());
+    const FvGeometry geo(mesh);
+    VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
+    for (Label c = 0; c < mesh.nCells(); ++c) {
+        const Vector& x = mesh.cellCentres()[c];
+        U.cells().row(c) << std::sin(3.0 * x.x()) * x.y(), std::cos(2.0 * x.y()) + x.x() * x.x(), 0.0;
+    }
+    Label left = -1;
+    auto leftValues = [&](double amplitude) {
+        const Patch& patch = mesh.patches()[left];
+        Eigen::MatrixXd values(patch.size, 3);
+        for (Label j = 0; j < patch.size; ++j)
+            values.row(j) << amplitude * mesh.faceCentres()[patch.start + j].y(), -amplitude, 0.0;
+        return values;
+    };
+    for (Label i = 0; i < static_cast<Label>(mesh.patches().size()); ++i) {
+        const Patch& patch = mesh.patches()[i];
+        if (patch.type == "empty")
+            continue;
+        if (patch.name == "left")
+            left = i;
+        else
+            U.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 3));
+    }
+    ASSERT_GE(left, 0);
+    U.setCondition(left, std::make_unique<FixedValueCondition>(mesh, left, leftValues(1.0)));
+    const BoundaryConsistentGradient gradient(geo, U, GradientScheme::leastSquares);
+    CellGradients grad;
+    gradient.evaluate(U, grad);
+    const BoundaryConsistentGradient::Rows rows = gradient.rowsOf({left});
+    ASSERT_FALSE(rows.corrected.empty()) << "the test wants corrected cells next to the changed patch";
+    EXPECT_LT(rows.cells.size(), static_cast<std::size_t>(mesh.nCells()) / 4);
+
+    U.setCondition(left, std::make_unique<FixedValueCondition>(mesh, left, leftValues(-2.5)));
+    const CellGradients before = grad;
+    gradient.evaluateRows(U, grad, rows);
+    const Eigen::MatrixXd boundaryRows = U.boundary();
+    CellGradients whole;
+    gradient.evaluate(U, whole);
+    EXPECT_TRUE(grad == whole) << "max difference " << (grad - whole).cwiseAbs().maxCoeff();
+    EXPECT_TRUE(boundaryRows == U.boundary());
+    EXPECT_GT((grad - before).cwiseAbs().maxCoeff(), 0.1); // the rows did change
 }
