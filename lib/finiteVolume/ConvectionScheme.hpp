@@ -34,6 +34,18 @@ struct ConvectionScheme {
     bool needsGradient() const { return kind != ConvectionKind::linear; }
 };
 
+/// The part of a scheme that semi-implicit convection takes implicitly (solvers/IncompressibleFlow.hpp):
+/// u_f ≈ wP u_P + wN u_N with the central weights (w, 1 − w) for linear and LUST, the upwind ones for
+/// linearUpwind and limitedLinearV (whose corrections to it are deferred); fromP: the flux leaves P.
+struct ImplicitWeights {
+    double owner, neighbour;
+};
+inline ImplicitWeights implicitWeights(ConvectionKind kind, double w, bool fromP) {
+    if (kind == ConvectionKind::linear || kind == ConvectionKind::LUST)
+        return {w, 1.0 - w};
+    return fromP ? ImplicitWeights{1.0, 0.0} : ImplicitWeights{0.0, 1.0};
+}
+
 /// u_f of NC components on one internal face between the owner P and the neighbour N.  uP, uN: their
 /// values; w: the owner's linear weight; fromP: whether the flux leaves P (P is upwind); gC[i]: the
 /// upwind cell's gradient of component i; toFace = x_f − x_C, d = x_D − x_C.  The linear part is taken

@@ -210,9 +210,9 @@ CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& fil
 namespace dfdrl {
 
 void writeFaceFlux(const PolyMesh& mesh, const Eigen::VectorXd& phi, const std::filesystem::path& file,
-                   const std::string& location) {
+                   const std::string& location, const std::string& object) {
     foam::Writer w;
-    w.header({.className = "surfaceScalarField", .location = location, .object = "phi"});
+    w.header({.className = "surfaceScalarField", .location = location, .object = object});
     w.dimensions("dimensions", {0, 3, -1, 0, 0, 0, 0});
     const Label nI = mesh.nInternalFaces();
     w.nonuniformField("internalField", std::span<const Scalar>(phi.data(), nI));

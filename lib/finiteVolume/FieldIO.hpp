@@ -44,8 +44,9 @@ CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& fil
 } // namespace dfdrl
 
 namespace dfdrl {
-/// Face fluxes φ as OpenFOAM's surfaceScalarField `phi` (internal faces, then per patch).
+/// Face fluxes φ as OpenFOAM's surfaceScalarField `phi` (internal faces, then per patch); `object`
+/// names another one (phi_0, the old time's).
 void writeFaceFlux(const PolyMesh& mesh, const Eigen::VectorXd& phi, const std::filesystem::path& file,
-                   const std::string& location);
+                   const std::string& location, const std::string& object = "phi");
 Eigen::VectorXd readFaceFlux(const PolyMesh& mesh, const std::filesystem::path& file);
 } // namespace dfdrl

@@ -1,5 +1,6 @@
 #include "linalg/LinearSolver.hpp"
 
+#include "linalg/BiCgStabSolver.hpp"
 #include "linalg/CholmodSolver.hpp"
 #include "linalg/ConjugateGradientSolver.hpp"
 
@@ -11,6 +12,7 @@ const LinearSolverRegistry& linearSolvers() {
         r.add("cholmod", [](const LinearSolverSettings& s) { return std::make_unique<CholmodSolver>(s); });
         r.add("conjugateGradient",
               [](const LinearSolverSettings& s) { return std::make_unique<ConjugateGradientSolver>(s); });
+        r.add("biCGStab", [](const LinearSolverSettings& s) { return std::make_unique<BiCgStabSolver>(s); });
         return r;
     }();
     return registry;

@@ -1,8 +1,9 @@
 #pragma once
-// Linear solvers for the symmetric positive definite systems of the flow solver, behind one
-// interface chosen by name in fvSolution.  On a fixed mesh and time step the matrices are
-// constant: setMatrix() does the expensive work (ordering, factorisation) once and solve()
-// is called every step.
+// Linear solvers of the flow solver, behind one interface chosen by name in fvSolution.  On a fixed
+// mesh and time step the pressure and (explicit convection) velocity matrices are symmetric positive
+// definite and constant: setMatrix() does the expensive work (ordering, factorisation) once and solve()
+// is called every step.  Semi-implicit convection makes the velocity matrix non-symmetric and new
+// every step; only solvers that acceptsNonSymmetric() take it.
 #include <memory>
 #include <string>
 
@@ -18,15 +19,17 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 class LinearSolver {
 public:
     virtual ~LinearSolver() = default;
-    /// A must be symmetric positive definite; only its lower triangle may be read.
+    /// A must be symmetric positive definite (only its lower triangle may be read) unless
+    /// acceptsNonSymmetric().
     virtual void setMatrix(const SparseMatrix& A) = 0;
     /// Solves A X = B for every column of B.
     virtual void solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) = 0;
     virtual std::string description() const = 0;
+    virtual bool acceptsNonSymmetric() const { return false; }
 };
 
 struct LinearSolverSettings {
-    std::string solver = "cholmod"; // cholmod | conjugateGradient
+    std::string solver = "cholmod"; // cholmod | conjugateGradient | biCGStab
     std::string ordering = "amd";   // cholmod: amd | nesdis | natural
     double dropTolerance = 1e-16;   // cholmod: scaled factor entries below it are dropped (0: none)
     double tolerance = 1e-10;       // iterative solvers: relative residual

@@ -6,6 +6,7 @@
 #include "core/Log.hpp"
 #include "finiteVolume/FieldIO.hpp"
 #include "io/Dictionary.hpp"
+#include "linalg/LinearSolver.hpp"
 #include "mesh/PolyMeshIO.hpp"
 
 namespace dfdrl {
@@ -53,6 +54,14 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd) {
         throw projection.error("rhieChowScale", "scales the smoothing of `fluxInterpolation: consistent` only");
     s.rhieChowScale = projection.getInRangeOr("rhieChowScale", s.rhieChowScale, 1e-300, 1e300);
     s.faceVelocity = projection.getChoiceOr("faceVelocity", s.faceVelocity, {"linear", "quadratic"});
+    s.semiImplicitConvection =
+        projection.getChoiceOr("convection", std::string("explicit"), {"explicit", "semiImplicit"}) == "semiImplicit";
+    if (s.semiImplicitConvection &&
+        !linearSolvers().create(s.velocitySolver.solver, {}, s.velocitySolver)->acceptsNonSymmetric())
+        throw solvers.subDict("U").error(
+            "solver", fmt::format("'{}' solves symmetric matrices only; `projection.convection: semiImplicit` makes "
+                                  "the velocity matrix non-symmetric (use biCGStab)",
+                                  s.velocitySolver.solver));
     s.maxCourant = projection.getInRangeOr("maxCourant", s.maxCourant, 1e-300, 1e300);
     s.pRefCell = projection.getOr<int>("pRefCell", s.pRefCell);
     s.pRefValue = projection.getOr<double>("pRefValue", s.pRefValue);
@@ -87,19 +96,31 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
     time_->checkStepCount(startTime_);
     flow_->setTime(startTime_, time_->nearestIndex(startTime_));
     const bool hasPhi = std::filesystem::exists(timeDir / "phi");
-    const bool hasConvection = std::filesystem::exists(timeDir / "convectionU_0");
+    const bool hasConvectionFile = std::filesystem::exists(timeDir / "convectionU_0");
     // The earliest folder (0/) holds the initial U and p only; a later one is a written time, which
     // continues bit for bit only with the fluxes and the old convection term written beside them.
-    if (startTime_ != case_.times().front() && !(hasPhi && hasConvection))
+    if (startTime_ != case_.times().front() && !(hasPhi && hasConvectionFile))
         log::warning("{} lacks {}: the run continues from it, but not bit for bit as the run that wrote it would "
                      "have (the first step {})",
-                     timeDir.string(), hasPhi ? "convectionU_0" : hasConvection ? "phi" : "phi and convectionU_0",
+                     timeDir.string(), hasPhi ? "convectionU_0" : hasConvectionFile ? "phi" : "phi and convectionU_0",
                      hasPhi ? "starts the convection term afresh" : "recomputes the fluxes from U");
+    // convectionU_0 is C(uⁿ⁻¹) of explicit convection and E(φⁿ⁻¹, uⁿ⁻¹) of semi-implicit convection, which
+    // writes phi_0 beside it: a folder of the other kind starts the convection term afresh.
+    const bool semiImplicit = settings.semiImplicitConvection;
+    const bool hasOldFlux = std::filesystem::exists(timeDir / "phi_0");
+    const bool hasConvection = hasConvectionFile && hasOldFlux == semiImplicit;
+    if (hasConvectionFile && hasOldFlux != semiImplicit)
+        log::warning("{} was written with {} convection and this run takes it {} (projection.convection): the "
+                     "first step starts the convection term afresh",
+                     timeDir.string(), hasOldFlux ? "semi-implicit" : "explicit",
+                     semiImplicit ? "semi-implicitly" : "explicitly");
     if (hasPhi) {
         flow_->phi() = readFaceFlux(*mesh_, timeDir / "phi");
         if (hasConvection)
             flow_->setOldConvection(
                 readCellField(timeDir / "convectionU_0", "convectionU_0", *mesh_, 3, convectionDims));
+        if (hasConvection && semiImplicit)
+            flow_->setOldFlux(readFaceFlux(*mesh_, timeDir / "phi_0"));
         if (std::filesystem::exists(timeDir / "pressureIncrement"))
             flow_->setPressureIncrement(readCellField(timeDir / "pressureIncrement", "pressureIncrement", *mesh_, 1,
                                                       kinematicPressureDimensions));
@@ -164,6 +185,8 @@ void FlowCase::writeTime() const {
         writeFaceFlux(*mesh_, std::as_const(*flow_).phi(), partial / "phi", name);
         writeCellField(*mesh_, "convectionU_0", flow_->oldConvection(), convectionDims, partial / "convectionU_0",
                        name);
+        if (flow_->settings().semiImplicitConvection)
+            writeFaceFlux(*mesh_, flow_->oldFlux(), partial / "phi_0", name, "phi_0");
         if (flow_->hasPressureIncrement()) // the correctors' start, and the pressure the function objects read
             writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(), kinematicPressureDimensions,
                            partial / "pressureIncrement", name);
@@ -193,10 +216,10 @@ std::vector<std::string> FlowCase::describe() const {
                                 s.gradient == GradientScheme::leastSquares ? "leastSquares" : "Gauss linear"));
     lines.push_back(fmt::format("solvers     : {}", flow_->describeSolvers()));
     lines.push_back(fmt::format("projection  : nNonOrthogonalCorrectors {}, fluxInterpolation {}{}, faceVelocity {}, "
-                                "maxCourant {:g}",
+                                "convection {}, maxCourant {:g}",
                                 s.nNonOrthogonalCorrectors, s.fluxInterpolation,
                                 s.fluxInterpolation == "consistent" ? fmt::format(" (rhieChowScale {:g})", s.rhieChowScale) : "",
-                                s.faceVelocity, s.maxCourant));
+                                s.faceVelocity, s.semiImplicitConvection ? "semiImplicit" : "explicit", s.maxCourant));
     std::vector<std::string> names;
     for (const auto& f : functions_)
         names.push_back(f->name());

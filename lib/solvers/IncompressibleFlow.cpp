@@ -1,5 +1,6 @@
 #include "solvers/IncompressibleFlow.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Error.hpp"
@@ -87,6 +88,7 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, Time& time, VolFiel
     rhsP_.setZero(n);
     gradDp_.setZero(n, 3);
     faceCorrection_.setZero(mesh.nFaces());
+    phiOld_.setZero(mesh.nFaces());
 
     buildMatrices();
     updateBoundaries();
@@ -163,9 +165,23 @@ void IncompressibleFlow::buildMatrices() {
             componentGroups_.push_back({c});
     }
     const Eigen::VectorXd massDiag = V / dt;
+    velocityBase_.clear();
     for (const auto& g : componentGroups_) {
         auto solver = linearSolvers().create(settings_.velocitySolver.solver, {}, settings_.velocitySolver);
-        solver->setMatrix(assembleDiffusionMatrix(geo_, 0.5 * settings_.nu, massDiag, U_, g.front()));
+        SparseMatrix A = assembleDiffusionMatrix(geo_, 0.5 * settings_.nu, massDiag, U_, g.front());
+        if (settings_.semiImplicitConvection) { // the matrix is completed every step (predictVelocity)
+            if (!solver->acceptsNonSymmetric())
+                throw InputError(fmt::format("semi-implicit convection makes the velocity matrix non-symmetric; "
+                                             "the U solver '{}' needs a symmetric one (use biCGStab)",
+                                             settings_.velocitySolver.solver));
+            if (velocityBase_.empty())
+                locateFaceEntries(A);
+            else if (A.nonZeros() != velocityBase_.front().nonZeros()) // one pattern: faceEntries_ serve all
+                throw Error("the velocity components' matrices differ in their patterns");
+            velocityBase_.push_back(std::move(A));
+        } else {
+            solver->setMatrix(A);
+        }
         velocitySolvers_.push_back(std::move(solver));
         groupRhs_.emplace_back(n, g.size());
         groupSolution_.emplace_back(n, g.size());
@@ -251,6 +267,13 @@ void IncompressibleFlow::setOldConvection(const Eigen::MatrixXd& convOld) {
     haveOld_ = true;
 }
 
+void IncompressibleFlow::setOldFlux(const Eigen::VectorXd& phiOld) {
+    if (phiOld.size() != mesh_.nFaces())
+        throw Error("setOldFlux: wrong size");
+    phiOld_ = phiOld;
+    haveOldFlux_ = true;
+}
+
 void IncompressibleFlow::setPressureIncrement(const Eigen::MatrixXd& dp) {
     if (dp.rows() != mesh_.nCells() || dp.cols() != 1)
         throw Error("setPressureIncrement: wrong size");
@@ -286,6 +309,7 @@ void IncompressibleFlow::explicitFaceTerms() {
     const Eigen::MatrixXd& Ub = U_.boundary();
     const double gammaCompact = 0.5 * settings_.nu, gammaNonOrth = settings_.nu;
     const bool nonOrth = !geo_.isOrthogonal();
+    const bool semiImplicit = settings_.semiImplicitConvection;
     conv_.setZero();
     rhsU_.setZero();
     // One pass over the faces for both: the convective flux φ_f u_f and the compact diffusive
@@ -319,6 +343,11 @@ void IncompressibleFlow::explicitFaceTerms() {
             d = Cc[D] - Cc[C];
         }
         convectedFaceValue<K, NC>(uP, uN, w[f], fromP, gC, toFace, d, limiterK, uf);
+        if (semiImplicit) { // E: what the scheme adds to M's face value (nothing for linear)
+            const ImplicitWeights m = implicitWeights(K, w[f], fromP);
+            for (int i = 0; i < NC; ++i)
+                uf[i] = K == ConvectionKind::linear ? 0.0 : uf[i] - (m.owner * uP[i] + m.neighbour * uN[i]);
+        }
         for (int i = 0; i < NC; ++i) {
             v[i] = phiF * uf[i];
             v[NC + i] = aF * (uN[i] - uP[i]);
@@ -376,6 +405,50 @@ void IncompressibleFlow::explicitFaceTermsFor(std::size_t nComponents) {
         explicitFaceTerms<K, 3>();
 }
 
+void IncompressibleFlow::locateFaceEntries(const SparseMatrix& A) {
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    auto position = [&](Label row, Label col) {
+        const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
+        const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
+        const int* it = std::lower_bound(begin, end, static_cast<int>(row));
+        if (it == end || *it != row)
+            throw Error(fmt::format("the velocity matrix has no entry ({}, {})", row, col));
+        return static_cast<int>(it - A.innerIndexPtr());
+    };
+    faceEntries_.resize(mesh_.nInternalFaces());
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+        const Label P = own[f], N = nei[f];
+        faceEntries_[f] = {position(P, P), position(P, N), position(N, P), position(N, N)};
+    }
+    convectionValues_.setZero(A.nonZeros());
+}
+
+void IncompressibleFlow::implicitConvection() {
+    const auto& own = mesh_.owner();
+    const auto& nei = mesh_.neighbour();
+    const auto& w = geo_.weights();
+    const Eigen::MatrixXd& U = U_.cells();
+    const ConvectionKind kind = settings_.convection.kind;
+    convectionValues_.setZero();
+    double* m = convectionValues_.data();
+    for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
+        const Label P = own[f], N = nei[f];
+        const double half = 0.5 * (haveOldFlux_ ? 1.5 * phi_[f] - 0.5 * phiOld_[f] : phi_[f]); // ½ φ̃
+        const ImplicitWeights wt = implicitWeights(kind, w[f], half >= 0.0);
+        const std::array<int, 4>& e = faceEntries_[f];
+        m[e[0]] += half * wt.owner;
+        m[e[1]] += half * wt.neighbour;
+        m[e[2]] -= half * wt.owner;
+        m[e[3]] -= half * wt.neighbour;
+        for (int c : components_) {
+            const double explicitHalf = half * (wt.owner * U(P, c) + wt.neighbour * U(N, c));
+            rhsU_(P, c) -= explicitHalf;
+            rhsU_(N, c) += explicitHalf;
+        }
+    }
+}
+
 void IncompressibleFlow::predictVelocity() {
     const Label n = mesh_.nCells();
     const double dt = time_.deltaT(), nu = settings_.nu;
@@ -402,6 +475,8 @@ void IncompressibleFlow::predictVelocity() {
         case ConvectionKind::limitedLinearV:
             explicitFaceTermsFor<ConvectionKind::limitedLinearV>(components_.size());
         }
+        if (settings_.semiImplicitConvection)
+            implicitConvection();
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
         // the cells' pressure gradient of pⁿ⁻½, left by correct() (or setTime)
         const CellGradients& force = cellPressureGradient();
@@ -435,6 +510,15 @@ void IncompressibleFlow::predictVelocity() {
         for (std::size_t j = 0; j < comps.size(); ++j) {
             B.col(j) = rhsU_.col(comps[j]);
             X.col(j) = U_.cells().col(comps[j]);
+        }
+        if (settings_.semiImplicitConvection) {
+            const SparseMatrix& base = velocityBase_[g];
+            if (velocityMatrix_.nonZeros() != base.nonZeros())
+                velocityMatrix_ = base; // the pattern, once
+            const Eigen::Index nnz = base.nonZeros();
+            Eigen::Map<Eigen::VectorXd>(velocityMatrix_.valuePtr(), nnz) =
+                Eigen::Map<const Eigen::VectorXd>(base.valuePtr(), nnz) + convectionValues_;
+            velocitySolvers_[g]->setMatrix(velocityMatrix_);
         }
         velocitySolvers_[g]->solve(B, X);
         for (std::size_t j = 0; j < comps.size(); ++j)
@@ -691,6 +775,8 @@ void IncompressibleFlow::checkDivergence() {
 }
 
 const StepReport& IncompressibleFlow::advance() {
+    if (settings_.semiImplicitConvection)
+        phiPrevious_ = phi_;
     predictVelocity();
     computePredictedFluxes(true);
     solvePressureCorrection(true);
@@ -699,6 +785,10 @@ const StepReport& IncompressibleFlow::advance() {
     pressureNowCurrent_ = false;
     convOld_.swap(conv_); // conv_ is recomputed from scratch next step
     haveOld_ = true;
+    if (settings_.semiImplicitConvection) {
+        phiOld_.swap(phiPrevious_);
+        haveOldFlux_ = true;
+    }
     time_.increment();
     {
         ScopedTimer t(timers_["checks"]);
@@ -729,8 +819,8 @@ void IncompressibleFlow::initialiseFluxes() {
 
 FlowState IncompressibleFlow::saveState() const {
     return FlowState{U_.cells(),         U_.boundary(), p_.cells(),       p_.boundary(), phi_,
-                     convOld_,           haveOld_,      gradU_,           gradP_,        dp_.cells(),
-                     previousIncrement_, time_.value(), time_.timeIndex()};
+                     convOld_,           haveOld_,      phiOld_,          haveOldFlux_,  gradU_,
+                     gradP_,             dp_.cells(),   previousIncrement_, time_.value(), time_.timeIndex()};
 }
 
 void IncompressibleFlow::restoreState(const FlowState& s) {
@@ -743,6 +833,9 @@ void IncompressibleFlow::restoreState(const FlowState& s) {
     phi_ = s.phi;
     convOld_ = s.convOld;
     haveOld_ = s.haveOld;
+    haveOldFlux_ = s.haveOldFlux && s.phiOld.size() == mesh_.nFaces();
+    if (haveOldFlux_)
+        phiOld_ = s.phiOld;
     gradU_ = s.gradU;
     gradP_ = s.gradP;
     updatePressureForce();

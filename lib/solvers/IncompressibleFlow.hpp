@@ -24,8 +24,17 @@
 // the carried part decays with τ and leaves an O(τ Δt) error: first order in time on non-orthogonal cells).
 // "timeStepScaled" is the former φ* = ū*_f·S + Δt RC_f(pⁿ⁻½) everywhere, with the cells' least-squares
 // ∇p for R(G(p)), whose steady state moves with Δt.
-// On a fixed mesh and Δt both matrices — V/Δt + ν/2 (−∇²) for the velocity components and
-// −∇² for δp — are constant: they are factorised once and back-substituted every step.
+// `convection: semiImplicit` (fvSolution's projection) takes the convection by Crank–Nicolson instead,
+// linearised about the flux extrapolated to the half step, φ̃ = 3/2 φⁿ − 1/2 φⁿ⁻¹ (second order):
+//     (u* − uⁿ)/Δt + ½ M(φ̃)(u* + uⁿ) + [3/2 E(φⁿ, uⁿ) − 1/2 E(φⁿ⁻¹, uⁿ⁻¹)] = −R(G(pⁿ⁻½)) + ν/2 ∇²(u* + uⁿ),
+// M the internal faces' convection with implicit weights (linear: the central ones, for linear and LUST;
+// upwind for linearUpwind and limitedLinearV) and E = C − M u what the scheme adds to it (the boundary
+// faces, the schemes' corrections, the explicit non-orthogonal diffusion), deferred by Adams–Bashforth.
+// With explicit convection the time step is held to Courant numbers below about 0.5 (at Re 1000 on gridII
+// Δt 2.5e-4, with the jets 1.25e-4); M takes that limit away, at the price of a non-symmetric velocity
+// matrix assembled and solved iteratively every step (solvers.U.solver: biCGStab).
+// On a fixed mesh and Δt both matrices — V/Δt + ν/2 (−∇²) for the velocity components (explicit
+// convection) and −∇² for δp — are constant: they are factorised once and back-substituted every step.
 // Non-orthogonal parts of the Laplacians are explicit corrections (see FvGeometry).  For δp the
 // first solve takes the compact part only — the non-orthogonal part of the pressure enters the
 // fluxes through pⁿ⁻½ in the Rhie–Chow term, lagged by one step as in OpenFOAM's PISO without
@@ -49,6 +58,7 @@
 // second order.
 // The clock is the case's Time (io/Time.hpp), which the caller owns and passes in: Δt is the Time's
 // (controlDict's in a case), and each step moves it, so that solver and runner read one index and one time.
+#include <array>
 #include <memory>
 #include <string>
 
@@ -72,6 +82,7 @@ struct IncompressibleFlowSettings {
     std::string fluxInterpolation = "consistent"; // consistent | timeStepScaled (see above)
     double rhieChowScale = 1.0;        // consistent: the steady smoothing is rhieChowScale × τ RC
     std::string faceVelocity = "linear"; // linear | quadratic (see above)
+    bool semiImplicitConvection = false; // convection: explicit (Adams–Bashforth) | semiImplicit (see above)
     LinearSolverSettings pressureSolver;
     LinearSolverSettings velocitySolver;
     double maxCourant = 5.0;           // a larger Courant number stops the run as diverged
@@ -94,6 +105,8 @@ struct FlowState {
     Eigen::VectorXd phi;
     Eigen::MatrixXd convOld;
     bool haveOld = false;
+    Eigen::VectorXd phiOld; // φⁿ⁻¹ (semi-implicit convection)
+    bool haveOldFlux = false;
     CellGradients gradU, gradP;
     Eigen::MatrixXd pressureIncrement; // the last δp (the next step's non-orthogonal predictor)
     bool havePressureIncrement = false;
@@ -146,6 +159,12 @@ public:
     const Eigen::MatrixXd& oldConvection() const { return convOld_; }
     bool hasOldConvection() const { return haveOld_; }
     void setOldConvection(const Eigen::MatrixXd& convOld);
+
+    /// The previous step's face fluxes φⁿ⁻¹, from which semi-implicit convection extrapolates the
+    /// convecting flux (written with each time as phi_0 for the same reason).
+    const Eigen::VectorXd& oldFlux() const { return phiOld_; }
+    bool hasOldFlux() const { return haveOldFlux_; }
+    void setOldFlux(const Eigen::VectorXd& phiOld);
 
     /// The last step's pressure increment δp = pⁿ⁺½ − pⁿ⁻½, where the non-orthogonal correctors of the
     /// next step start (written with each time when there are correctors, for the same reason).
@@ -203,13 +222,19 @@ private:
 
     // k_f·(∇φ)_f of one component on an internal face, the face gradient interpolated from the cells.
     inline double nonOrthFlux(Label face, const CellGradients& grad, int component) const;
-    // conv_ = C(uⁿ) = Σ_f φ_f u_f and rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
+    // conv_ = C(uⁿ) = Σ_f φ_f u_f (semi-implicit: E, without M's part) and
+    // rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
     // solved component, in one pass over the faces and one over the non-orthogonal ones
     // (K: the convection scheme; NC: the number of solved components).
     template <ConvectionKind K, int NC>
     void explicitFaceTerms();
     template <ConvectionKind K>
     void explicitFaceTermsFor(std::size_t nComponents);
+    // Semi-implicit convection: the matrix part ½ M(φ̃) into convectionValues_ and −½ M(φ̃) uⁿ into rhsU_
+    // (explicitFaceTerms leaves E in conv_).
+    void implicitConvection();
+    // The positions of a face's four entries (PP, PN, NP, NN) in the velocity matrices' value arrays.
+    void locateFaceEntries(const SparseMatrix& A);
 
     const PolyMesh& mesh_;
     Time& time_;
@@ -222,7 +247,13 @@ private:
     mutable bool pressureNowCurrent_ = false; // it belongs to p_ and dp_ as they are
     Eigen::VectorXd phi_;
 
-    bool haveOld_ = false; // convOld_ holds C(uⁿ⁻¹)
+    bool haveOld_ = false; // convOld_ holds C(uⁿ⁻¹) (semi-implicit: E(φⁿ⁻¹, uⁿ⁻¹))
+    Eigen::VectorXd phiOld_, phiPrevious_; // φⁿ⁻¹, and φⁿ kept during a step (semi-implicit convection)
+    bool haveOldFlux_ = false;
+    std::vector<SparseMatrix> velocityBase_;   // per group: V/Δt + ν/2 (−∇²) (semi-implicit convection)
+    SparseMatrix velocityMatrix_;              // the step's: base + ½ M(φ̃)
+    Eigen::VectorXd convectionValues_;         // ½ M(φ̃) in the matrices' pattern
+    std::vector<std::array<int, 4>> faceEntries_; // per internal face (locateFaceEntries)
 
     // Gradients consistent with the boundary values (finiteVolume/Gradient.hpp), one per field.
     std::unique_ptr<BoundaryConsistentGradient> gradientU_, gradientP_, gradientDp_;

@@ -137,6 +137,33 @@ TEST(CylinderFoamDRL, RestartWithANonOrthogonalCorrectorContinuesBitForBit) {
     });
 }
 
+// Semi-implicit convection extrapolates the convecting flux from the last two steps: φⁿ⁻¹ is written as phi_0.
+static void makeConvectionSemiImplicit(const fs::path& dir) {
+    substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "convection: semiImplicit\n  maxCourant: 5");
+    substituteInFile(dir / "system/fvSolution", "  U:\n    solver: cholmod\n    ordering: amd",
+                     "  U:\n    solver: biCGStab\n    tolerance: 1e-8");
+}
+
+TEST(CylinderFoamDRL, RestartWithSemiImplicitConvectionContinuesBitForBit) {
+    expectRestartContinuesBitForBit("semiImplicit", makeConvectionSemiImplicit);
+    EXPECT_TRUE(fs::exists(fs::temp_directory_path() / "dfdrl_semiImplicitRestarted/0.0105/phi_0"));
+}
+
+// A time folder written with explicit convection holds C(uⁿ⁻¹), which semi-implicit convection cannot use:
+// the run says so and starts the convection term afresh.
+TEST(CylinderFoamDRL, SemiImplicitRunFromAnExplicitRunsFolderSaysItStartsAfresh) {
+    const fs::path dir = coarseCase("explicitThenSemiImplicit", "0.0105", "0.0105");
+    ASSERT_EQ(run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string()).status, 0);
+    makeConvectionSemiImplicit(dir);
+    substituteInFile(dir / "system/controlDict", "endTime: 0.0105", "endTime: 0.021");
+    const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("was written with explicit convection and this run takes it semi-implicitly"),
+              std::string::npos)
+        << r.output;
+    EXPECT_TRUE(fs::exists(dir / "0.021/phi_0"));
+}
+
 // An inflow that follows a table (restarted between two of its points) continues bit for bit too, and
 // the written inlet keeps the table.
 TEST(CylinderFoamDRL, RestartMidTableOfTheInflowContinuesBitForBit) {
@@ -334,6 +361,11 @@ TEST(CylinderFoamDRLInputErrors, NonsenseRangesAreRefusedNamingFileLineAndKey) {
          "system/fvSolution:12:projection.rhieChowScale: scales the smoothing of `fluxInterpolation: consistent` only"},
         {"system/fvSolution", "maxCourant: 5", "faceVelocity: cubic\n  maxCourant: 5",
          "system/fvSolution:12:projection.faceVelocity: unknown value 'cubic'"},
+        {"system/fvSolution", "maxCourant: 5", "convection: implicit\n  maxCourant: 5",
+         "system/fvSolution:12:projection.convection: unknown value 'implicit'"},
+        {"system/fvSolution", "maxCourant: 5", "convection: semiImplicit\n  maxCourant: 5",
+         "system/fvSolution:7:solvers.U.solver: 'cholmod' solves symmetric matrices only; `projection.convection: "
+         "semiImplicit` makes the velocity matrix non-symmetric (use biCGStab)"},
         {"0/U", "Um              1.5;", "Um              nan;", "0/U:22:boundaryField.inlet.Um: expected a finite"},
     };
     for (const Edit& e : edits) {

@@ -23,10 +23,11 @@ struct SteadyResult {
 };
 
 SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpolation,
-                       const std::string& rhieChowScale = "") {
+                       const std::string& rhieChowScale = "", bool semiImplicit = false) {
     RunResult mesher;
-    const fs::path dir = coarseTutorialCopy(
-        "steady_" + fluxInterpolation + rhieChowScale + "_" + deltaT + "_" + std::to_string(::getpid()), mesher);
+    const fs::path dir = coarseTutorialCopy("steady_" + fluxInterpolation + rhieChowScale + "_" + deltaT +
+                                                (semiImplicit ? "_semiImplicit_" : "_") + std::to_string(::getpid()),
+                                            mesher);
     EXPECT_EQ(mesher.status, 0) << mesher.output;
     substituteInFile(dir / "0/U", "Um              1.5;", "Um              0.3;");
     substituteInFile(dir / "system/controlDict", "magUInf: 1 ", "magUInf: 0.2 ");
@@ -37,6 +38,11 @@ SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpo
     substituteInFile(dir / "system/fvSolution", "fluxInterpolation: consistent", "fluxInterpolation: " + fluxInterpolation);
     if (!rhieChowScale.empty())
         substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "rhieChowScale: " + rhieChowScale + "\n  maxCourant: 5");
+    if (semiImplicit) {
+        substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "convection: semiImplicit\n  maxCourant: 5");
+        substituteInFile(dir / "system/fvSolution", "  U:\n    solver: cholmod\n    ordering: amd",
+                         "  U:\n    solver: biCGStab\n    tolerance: 1e-10");
+    }
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("steady: max |du/dt|"), std::string::npos) << r.output;
@@ -61,6 +67,17 @@ TEST(SteadyState, ForcesDoNotDependOnTheTimeStep) {
     std::printf("steady at t = %g (dt 4e-3) and t = %g (dt 2e-3): Cd %.8f / %.8f, Cl %.8f / %.8f\n", a.time, b.time,
                 a.cd, b.cd, a.cl, b.cl);
     EXPECT_LT(a.time, 60.0); // stopped when steady, not at endTime
+    EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
+    EXPECT_NEAR(a.cl, b.cl, 2e-6 * a.cd);
+}
+
+// Semi-implicit convection solves the same steady equations: at a time step four times the explicit run's
+// it reaches the explicit run's steady forces.
+TEST(SteadyState, SemiImplicitConvectionReachesTheSameSteadyState) {
+    const SteadyResult a = steadyRun("4.0e-3", "consistent"), b = steadyRun("1.6e-2", "consistent", "", true);
+    std::printf("steady, explicit dt 4e-3 (t = %g) / semi-implicit dt 1.6e-2 (t = %g): Cd %.8f / %.8f, Cl %.8f / %.8f\n",
+                a.time, b.time, a.cd, b.cd, a.cl, b.cl);
+    EXPECT_LT(b.time, 60.0);
     EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
     EXPECT_NEAR(a.cl, b.cl, 2e-6 * a.cd);
 }

@@ -62,6 +62,42 @@ TEST_P(LinearSolvers, SolveSeveralRightHandSides) {
 
 INSTANTIATE_TEST_SUITE_P(All, LinearSolvers, ::testing::Values("cholmod", "conjugateGradient"));
 
+// The momentum matrix of semi-implicit convection: the grid operator plus a convection of Courant number c
+// (central differences along x: antisymmetric), so non-symmetric.  BiCGStab solves it from a guess, its
+// tolerance relative to the guess's residual; the symmetric solvers say they cannot take it.
+TEST(BiCgStabSolver, SolvesTheNonSymmetricMomentumMatrixFromAGuess) {
+    const int m = 40, n = m * m;
+    const double c = 0.8;
+    SparseMatrix A = gridOperator(m, 0.05);
+    for (int y = 0; y < m; ++y)
+        for (int x = 0; x + 1 < m; ++x) {
+            const int k = y * m + x;
+            A.coeffRef(k, k + 1) += 0.5 * c;
+            A.coeffRef(k + 1, k) -= 0.5 * c;
+        }
+    A.makeCompressed();
+    EXPECT_GT((SparseMatrix(A.transpose()) - A).norm(), 1.0);
+    LinearSolverSettings settings;
+    settings.tolerance = 1e-10;
+    auto solver = linearSolvers().create("biCGStab", {}, settings);
+    EXPECT_TRUE(solver->acceptsNonSymmetric());
+    EXPECT_FALSE(linearSolvers().create("cholmod", {}, settings)->acceptsNonSymmetric());
+    EXPECT_FALSE(linearSolvers().create("conjugateGradient", {}, settings)->acceptsNonSymmetric());
+    solver->setMatrix(A);
+    const Eigen::MatrixXd xExact = Eigen::MatrixXd::Random(n, 2);
+    const Eigen::MatrixXd b = A * xExact;
+    Eigen::MatrixXd x = xExact + 1e-3 * Eigen::MatrixXd::Random(n, 2); // the previous step's velocity
+    solver->solve(b, x);
+    EXPECT_LT((x - xExact).norm() / xExact.norm(), 1e-11);
+    // New values on the same pattern (the next step's matrix) are taken.
+    SparseMatrix A2 = A;
+    A2.coeffs() *= 1.5;
+    solver->setMatrix(A2);
+    Eigen::MatrixXd x2 = Eigen::MatrixXd::Zero(n, 2);
+    solver->solve(b, x2);
+    EXPECT_LT((1.5 * x2 - xExact).norm() / xExact.norm(), 1e-8);
+}
+
 TEST(CholmodSolver, SingularMatrixIsReported) {
     SparseMatrix A = laplacian1D(5);
     A.coeffRef(0, 0) = 1.0; // pure Neumann at both ends: singular

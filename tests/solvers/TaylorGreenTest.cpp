@@ -39,10 +39,8 @@ struct FlowAndTime {
     IncompressibleFlow& operator*() const { return *flow; }
 };
 
-// The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), the settings' defaults otherwise.
-FlowAndTime taylorGreenFlow(const PolyMesh& mesh, int n, int refine, int nNonOrthogonalCorrectors = 0,
-                            const std::string& convection = "linear", double rhieChowScale = 1.0,
-                            const std::string& faceVelocity = "linear") {
+// The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), with `settings` (ν set here).
+FlowAndTime taylorGreenFlow(const PolyMesh& mesh, int n, int refine, IncompressibleFlowSettings settings = {}) {
     const test::VelocityField exact = taylorGreen();
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
@@ -52,19 +50,41 @@ FlowAndTime taylorGreenFlow(const PolyMesh& mesh, int n, int refine, int nNonOrt
         p.setCondition(i, std::make_unique<ZeroGradientCondition>(mesh, i, 1));
     }
     test::setExactVelocity(U, exact);
-    IncompressibleFlowSettings settings;
     settings.nu = nu;
     auto time = std::make_unique<Time>(0.2 / (n * refine)); // Courant number ≈ 0.2 / refine
-    settings.nNonOrthogonalCorrectors = nNonOrthogonalCorrectors;
-    settings.convection = ConvectionScheme::parse(convection);
-    settings.rhieChowScale = rhieChowScale;
-    settings.faceVelocity = faceVelocity;
     auto flow = std::make_unique<IncompressibleFlow>(mesh, *time, std::move(U), std::move(p), settings);
     flow->initialiseFluxes();
     const int steps = static_cast<int>(std::lround(0.5 / time->deltaT()));
     for (int i = 0; i < steps; ++i)
         flow->advance();
     return {std::move(time), std::move(flow)};
+}
+
+IncompressibleFlowSettings withScheme(const std::string& convection) {
+    IncompressibleFlowSettings s;
+    s.convection = ConvectionScheme::parse(convection);
+    return s;
+}
+
+IncompressibleFlowSettings withCorrectors(int nNonOrthogonalCorrectors) {
+    IncompressibleFlowSettings s;
+    s.nNonOrthogonalCorrectors = nNonOrthogonalCorrectors;
+    return s;
+}
+
+IncompressibleFlowSettings withSmoothing(double rhieChowScale, const std::string& faceVelocity = "linear") {
+    IncompressibleFlowSettings s;
+    s.rhieChowScale = rhieChowScale;
+    s.faceVelocity = faceVelocity;
+    return s;
+}
+
+// Semi-implicit convection, its velocity matrix solved to a tight tolerance.
+IncompressibleFlowSettings semiImplicit(IncompressibleFlowSettings s) {
+    s.semiImplicitConvection = true;
+    s.velocitySolver.solver = "biCGStab";
+    s.velocitySolver.tolerance = 1e-12;
+    return s;
 }
 
 PolyMesh box(int n, bool triangles, double distortion) {
@@ -78,28 +98,30 @@ PolyMesh box(int n, bool triangles, double distortion) {
 }
 
 // Max |u − u_exact| over the cells at t = 0.5.
-double taylorGreenError(int n, bool triangles, double distortion, const std::string& convection = "linear") {
+double taylorGreenError(int n, bool triangles, double distortion, const IncompressibleFlowSettings& settings = {}) {
     const PolyMesh mesh = box(n, triangles, distortion);
-    return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, 0, convection), taylorGreen());
+    return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, settings), taylorGreen());
 }
 
 // Temporal order at a fixed mesh: the velocity at t = 0.5 for Δt, Δt/2, Δt/4; the differences between
 // successive ones must fall ≈ 4× (second order in time).  Returns the order.
-double temporalOrder(bool triangles, double distortion, int nNonOrthogonalCorrectors) {
+double temporalOrder(bool triangles, double distortion, const IncompressibleFlowSettings& settings) {
     const int n = 16;
     const PolyMesh mesh = box(n, triangles, distortion);
     std::vector<Eigen::MatrixXd> U;
     for (int refine : {1, 2, 4})
-        U.push_back(taylorGreenFlow(mesh, n, refine, nNonOrthogonalCorrectors)->U().cells());
+        U.push_back(taylorGreenFlow(mesh, n, refine, settings)->U().cells());
     const double d1 = (U[0] - U[1]).cwiseAbs().maxCoeff(), d2 = (U[1] - U[2]).cwiseAbs().maxCoeff();
     const double order = std::log2(d1 / d2);
-    std::printf("velocity change at t = 0.5, dt -> dt/2 -> dt/4 on %d x %d (%d non-orthogonal correctors): %.4e, "
-                "%.4e: order %.2f\n", n, n, nNonOrthogonalCorrectors, d1, d2, order);
+    std::printf("velocity change at t = 0.5, dt -> dt/2 -> dt/4 on %d x %d (%d non-orthogonal correctors, %s "
+                "convection): %.4e, %.4e: order %.2f\n",
+                n, n, settings.nNonOrthogonalCorrectors, settings.semiImplicitConvection ? "semi-implicit" : "explicit",
+                d1, d2, order);
     return order;
 }
 
-void expectSecondOrderInTime(bool triangles, double distortion, int nNonOrthogonalCorrectors = 0) {
-    EXPECT_GT(temporalOrder(triangles, distortion, nNonOrthogonalCorrectors), 1.7);
+void expectSecondOrderInTime(bool triangles, double distortion, const IncompressibleFlowSettings& settings = {}) {
+    EXPECT_GT(temporalOrder(triangles, distortion, settings), 1.7);
 }
 
 void expectSecondOrder(bool triangles, double distortion) {
@@ -110,7 +132,7 @@ void expectSecondOrder(bool triangles, double distortion) {
 /// Mean |u − u_exact| at t = 0.5 over the cells within 2h of a wall and over the others.
 std::pair<double, double> wallAndInteriorErrors(int n, bool triangles, double rhieChowScale) {
     const PolyMesh mesh = box(n, triangles, 0.0);
-    const auto flow = taylorGreenFlow(mesh, n, 1, 0, "linear", rhieChowScale);
+    const auto flow = taylorGreenFlow(mesh, n, 1, withSmoothing(rhieChowScale));
     const test::VelocityField exact = taylorGreen();
     double wall = 0.0, interior = 0.0;
     long nWall = 0, nInterior = 0;
@@ -187,7 +209,7 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
     for (int n : {16, 32, 64, 128}) {
         const PolyMesh mesh = box(n, true, 0.0);
         const double e =
-            test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, 0, "linear", 1.0, "quadratic"), taylorGreen());
+            test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")), taylorGreen());
         std::printf("prisms %d x %d, faceVelocity quadratic: max error %.3e\n", n, n, e);
         if (previous > 0.0)
             EXPECT_GT(previous / e, 1.7) << n;
@@ -201,7 +223,7 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
 TEST(TaylorGreen, SecondOrderOnPrismsWithQuadraticFaceVelocity) {
     auto error = [](int n, bool triangles) {
         const PolyMesh mesh = box(n, triangles, 0.0);
-        return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, 0, "linear", 1.0, "quadratic"), taylorGreen());
+        return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")), taylorGreen());
     };
     test::expectSecondOrder(error(16, true), error(32, true), "on prisms, quadratic face velocity, 16 x 16 -> 32 x 32");
     test::expectSecondOrder(error(16, false), error(32, false), "on hexahedra, quadratic face velocity");
@@ -212,10 +234,12 @@ TEST(TaylorGreen, SecondOrderOnDistortedHexes) { expectSecondOrder(false, 0.04);
 TEST(TaylorGreen, SecondOrderInTimeOnUniformHexes) { expectSecondOrderInTime(false, 0.0); }
 // On non-orthogonal cells second order in time needs a non-orthogonal corrector (whose first solve starts
 // from the previous step's δp); without, the non-orthogonal part of the pressure gradient lags by a step.
-TEST(TaylorGreen, SecondOrderInTimeOnDistortedHexesWithACorrector) { expectSecondOrderInTime(false, 0.04, 1); }
-TEST(TaylorGreen, SecondOrderInTimeOnPrismsWithACorrector) { expectSecondOrderInTime(true, 0.0, 1); }
+TEST(TaylorGreen, SecondOrderInTimeOnDistortedHexesWithACorrector) {
+    expectSecondOrderInTime(false, 0.04, withCorrectors(1));
+}
+TEST(TaylorGreen, SecondOrderInTimeOnPrismsWithACorrector) { expectSecondOrderInTime(true, 0.0, withCorrectors(1)); }
 TEST(TaylorGreen, FirstOrderInTimeOnDistortedHexesWithoutCorrectors) {
-    const double order = temporalOrder(false, 0.04, 0);
+    const double order = temporalOrder(false, 0.04, {});
     EXPECT_GT(order, 0.8);
     EXPECT_LT(order, 1.3);
 }
@@ -249,12 +273,34 @@ TEST(TaylorGreen, PressureAtTheVelocitysTimeIsSecondOrderInTime) {
 // limitedLinearV 1 1.89, 1.86 (linear: 2.05, 1.91).
 TEST(TaylorGreen, ConvectionSchemesAreSecondOrderOnUniformHexes) {
     for (const char* scheme : {"linearUpwind", "LUST", "limitedLinearV 1"}) {
-        const double e16 = taylorGreenError(16, false, 0.0, scheme);
-        const double e32 = taylorGreenError(32, false, 0.0, scheme);
-        const double e64 = taylorGreenError(64, false, 0.0, scheme);
+        const double e16 = taylorGreenError(16, false, 0.0, withScheme(scheme));
+        const double e32 = taylorGreenError(32, false, 0.0, withScheme(scheme));
+        const double e64 = taylorGreenError(64, false, 0.0, withScheme(scheme));
         std::printf("%s: errors %.4e, %.4e, %.4e: orders %.2f, %.2f\n", scheme, e16, e32, e64, std::log2(e16 / e32),
                     std::log2(e32 / e64));
         EXPECT_GT(std::log2(e16 / e32), 1.7) << scheme;
         EXPECT_GT(std::log2(e32 / e64), 1.7) << scheme;
     }
+}
+
+// Semi-implicit convection (Crank–Nicolson about the extrapolated flux, projection.convection: semiImplicit)
+// keeps second order in time, with the same meshes and correctors as the explicit convection needs, and in
+// space and time together.
+TEST(TaylorGreen, SemiImplicitConvectionSecondOrderInTimeOnUniformHexes) {
+    expectSecondOrderInTime(false, 0.0, semiImplicit({}));
+}
+TEST(TaylorGreen, SemiImplicitConvectionSecondOrderInTimeOnDistortedHexesWithACorrector) {
+    expectSecondOrderInTime(false, 0.04, semiImplicit(withCorrectors(1)));
+}
+TEST(TaylorGreen, SemiImplicitConvectionSecondOrderInTimeOnPrismsWithACorrector) {
+    expectSecondOrderInTime(true, 0.0, semiImplicit(withCorrectors(1)));
+}
+TEST(TaylorGreen, SemiImplicitConvectionSecondOrderOnDistortedHexes) {
+    test::expectSecondOrder(taylorGreenError(16, false, 0.04, semiImplicit({})),
+                            taylorGreenError(32, false, 0.04, semiImplicit({})), "at t = 0.5, 16 x 16 -> 32 x 32");
+}
+// The upwind-weighted implicit part of linearUpwind and limitedLinearV (their corrections deferred) too.
+TEST(TaylorGreen, SemiImplicitConvectionSchemesSecondOrderInTime) {
+    for (const char* scheme : {"linearUpwind", "LUST", "limitedLinearV 1"})
+        EXPECT_GT(temporalOrder(false, 0.0, semiImplicit(withScheme(scheme))), 1.7) << scheme;
 }
