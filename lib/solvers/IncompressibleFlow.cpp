@@ -296,7 +296,7 @@ const VolField& IncompressibleFlow::pressureAtVelocityTime() const {
     return pressureNow_;
 }
 
-template <ConvectionKind K, int NC>
+template <ConvectionKind K, int NC, bool SemiImplicit>
 void IncompressibleFlow::explicitFaceTerms() {
     const auto& own = mesh_.owner();
     const Label nI = mesh_.nInternalFaces();
@@ -309,7 +309,6 @@ void IncompressibleFlow::explicitFaceTerms() {
     const Eigen::MatrixXd& Ub = U_.boundary();
     const double gammaCompact = 0.5 * settings_.nu, gammaNonOrth = settings_.nu;
     const bool nonOrth = !geo_.isOrthogonal();
-    const bool semiImplicit = settings_.semiImplicitConvection;
     conv_.setZero();
     rhsU_.setZero();
     // One pass over the faces for both: the convective flux φ_f u_f and the compact diffusive
@@ -343,7 +342,7 @@ void IncompressibleFlow::explicitFaceTerms() {
             d = Cc[D] - Cc[C];
         }
         convectedFaceValue<K, NC>(uP, uN, w[f], fromP, gC, toFace, d, limiterK, uf);
-        if (semiImplicit) { // E: what the scheme adds to M's face value (nothing for linear)
+        if constexpr (SemiImplicit) { // E: what the scheme adds to M's face value (nothing for linear)
             const ImplicitWeights m = implicitWeights(K, w[f], fromP);
             for (int i = 0; i < NC; ++i)
                 uf[i] = K == ConvectionKind::linear ? 0.0 : uf[i] - (m.owner * uP[i] + m.neighbour * uN[i]);
@@ -397,12 +396,13 @@ void IncompressibleFlow::explicitFaceTerms() {
 
 template <ConvectionKind K>
 void IncompressibleFlow::explicitFaceTermsFor(std::size_t nComponents) {
+    const bool semi = settings_.semiImplicitConvection;
     if (nComponents == 1)
-        explicitFaceTerms<K, 1>();
+        semi ? explicitFaceTerms<K, 1, true>() : explicitFaceTerms<K, 1, false>();
     else if (nComponents == 2)
-        explicitFaceTerms<K, 2>();
+        semi ? explicitFaceTerms<K, 2, true>() : explicitFaceTerms<K, 2, false>();
     else
-        explicitFaceTerms<K, 3>();
+        semi ? explicitFaceTerms<K, 3, true>() : explicitFaceTerms<K, 3, false>();
 }
 
 void IncompressibleFlow::locateFaceEntries(const SparseMatrix& A) {

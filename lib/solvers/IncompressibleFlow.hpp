@@ -225,8 +225,8 @@ private:
     // conv_ = C(uⁿ) = Σ_f φ_f u_f (semi-implicit: E, without M's part) and
     // rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
     // solved component, in one pass over the faces and one over the non-orthogonal ones
-    // (K: the convection scheme; NC: the number of solved components).
-    template <ConvectionKind K, int NC>
+    // (K: the convection scheme; NC: the number of solved components; SemiImplicit: convection's M part left out).
+    template <ConvectionKind K, int NC, bool SemiImplicit>
     void explicitFaceTerms();
     template <ConvectionKind K>
     void explicitFaceTermsFor(std::size_t nComponents);

@@ -265,6 +265,14 @@ class DfPlotTest(unittest.TestCase):
         self.assertLess(high, 1.5)
         self.assertGreater(low, -1.5)
 
+    def test_uncontrolledWindowKeepsItsFirstSampleWhenTheEndMinusTheDurationRoundsUp(self):
+        """The controlled spectrum's window of 47 samples, 0.046 long, taken from a history ending at 12.3:
+        12.3 - 0.046 is 12.254000000000001 in floating point, above the sample at 12.254, which must stay."""
+        dfPlot = loadDfPlot()
+        history = self.history(dfPlot, lambda t: 1.0, end=12.3)
+        spectrum = dfPlot.welchOfHistory(history, 0.046, 0.047, 0.5, "uncontrolled")
+        self.assertIn("[12.25, 12.3]", spectrum.label)
+
     def test_psdPeakInTheLowestBinsIsNotResolved(self):
         dfPlot = loadDfPlot()
         St = np.arange(50) * 0.02

@@ -789,8 +789,10 @@ def welch(x, dt, segment, overlap):
 
 def welchOfHistory(history, duration, segmentTime, overlap, label):
     """The spectrum of the last `duration` of a force history, with dfEval's segment and overlap."""
+    # Half a sample's slack, so that the window's first sample is kept when t_end - duration rounds above it.
+    slack = 0.5 * (history.t[-1] - history.t[-2]) if history.t.size > 1 else 0.0
     t0 = history.t[-1] - duration
-    part = history.window(t0, history.t[-1])
+    part = history.window(t0 - slack, history.t[-1])
     dt = np.mean(np.diff(part.t)) if part.t.size > 1 else 0.0
     segment = int(round(segmentTime / dt)) if dt > 0 else 0
     if segment < 8 or segment > part.t.size:
