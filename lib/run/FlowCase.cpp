@@ -171,7 +171,23 @@ FlowView FlowCase::view(double time) const {
 
 void FlowCase::advance() {
     flow_->advance();
+    warnAboutExplicitCourant();
     executeFunctionObjects();
+}
+
+void FlowCase::warnAboutExplicitCourant() {
+    // Adams–Bashforth with central differences has no margin on the imaginary axis: measured on gridII,
+    // Re 1000 ran at a Courant number of 0.43 and diverged within a time unit of passing 0.78
+    // (docs/validation.md).  Said once, before it happens, with the way out.
+    constexpr double explicitLimit = 0.7;
+    const double courant = flow_->lastStep().courantMax;
+    if (courantWarned_ || flow_->settings().semiImplicitConvection || !(courant > explicitLimit))
+        return;
+    courantWarned_ = true;
+    log::warning("time {:g}: Courant number {:.3f} with explicit convection, which tends to diverge above about {:g}: "
+                 "reduce deltaT (system/controlDict) or set `projection.convection: semiImplicit` (system/fvSolution; "
+                 "docs/case-format.md)",
+                 time_->value(), courant, explicitLimit);
 }
 
 void FlowCase::writeTime() const {
@@ -231,6 +247,7 @@ long FlowCase::run(const std::function<void()>& beforeStep) {
     const long nSteps = time_->stepsToEnd();
     const double t0 = wallTime();
     double tReport = t0;
+    long lastReported = 0;
     for (long step = 1; step <= nSteps; ++step) {
         try {
             if (beforeStep)
@@ -249,17 +266,17 @@ long FlowCase::run(const std::function<void()>& beforeStep) {
             return step;
         }
         const int reportInterval = time_->reportInterval();
-        if (step % reportInterval == 0 || step == nSteps) {
+        if (step % reportInterval == 0 || step == nSteps || step == 1) { // the first: the Courant number at once
             const double now = wallTime();
-            const int sinceLast =
-                step % reportInterval == 0 ? reportInterval : static_cast<int>(step % reportInterval);
+            const long sinceLast = step - lastReported;
+            lastReported = step;
             const StepReport& r = flow_->lastStep();
             std::string forces;
             if (forces_)
                 forces = fmt::format("  Cd {:.4f}  Cl {:+.4f}", forces_->latest().Cd, forces_->latest().Cl);
             log::info(
                 "Time = {:<10.6g} Courant max {:.3f}  continuity {:.1e}{}  {:.3f} ms/step  ETA {:.0f} s",
-                time_->value(), r.courantMax, r.continuityError, forces, 1e3 * (now - tReport) / sinceLast,
+                time_->value(), r.courantMax, r.continuityError, forces, 1e3 * (now - tReport) / double(sinceLast),
                 (now - t0) / step * (nSteps - step));
             tReport = now;
         }

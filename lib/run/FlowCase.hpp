@@ -59,6 +59,8 @@ public:
 
 private:
     void executeFunctionObjects();
+    // Once per run: a warning when explicit convection's Courant number passes where it diverges.
+    void warnAboutExplicitCourant();
 
     CaseDirectory case_;
     std::unique_ptr<Time> time_; // before flow_, which refers to it
@@ -69,6 +71,7 @@ private:
     std::optional<std::pair<std::string, ForceCoeffsSettings>> forceSettings_;
     double startTime_ = 0.0;
     std::vector<double> tHist_, cdHist_, clHist_;
+    bool courantWarned_ = false;
 };
 
 } // namespace dfdrl

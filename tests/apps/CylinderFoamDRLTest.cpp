@@ -164,6 +164,27 @@ TEST(CylinderFoamDRL, SemiImplicitRunFromAnExplicitRunsFolderSaysItStartsAfresh)
     EXPECT_TRUE(fs::exists(dir / "0.021/phi_0"));
 }
 
+// The first step reports its Courant number, and explicit convection past where it tends to diverge says so
+// once, with the way out; semi-implicit convection does not.
+TEST(CylinderFoamDRL, ExplicitConvectionWarnsOnceWhenItsCourantNumberPassesItsLimit) {
+    const fs::path dir = coarseCase("courantWarning", "0.02", "0.02");
+    substituteInFile(dir / "system/controlDict", "deltaT: 5.0e-4", "deltaT: 2.5e-3");
+    const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Time = 0.0025     Courant max"), std::string::npos) << r.output;
+    const std::string warning = "with explicit convection, which tends to diverge above about 0.7: reduce deltaT "
+                                "(system/controlDict) or set `projection.convection: semiImplicit`";
+    const std::size_t first = r.output.find(warning);
+    EXPECT_NE(first, std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << "said more than once:\n" << r.output;
+
+    makeConvectionSemiImplicit(dir);
+    substituteInFile(dir / "system/controlDict", "startFrom: latestTime", "startFrom: startTime");
+    const RunResult s = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
+    ASSERT_EQ(s.status, 0) << s.output;
+    EXPECT_EQ(s.output.find("tends to diverge"), std::string::npos) << s.output;
+}
+
 // An inflow that follows a table (restarted between two of its points) continues bit for bit too, and
 // the written inlet keeps the table.
 TEST(CylinderFoamDRL, RestartMidTableOfTheInflowContinuesBitForBit) {
