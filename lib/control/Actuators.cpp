@@ -158,13 +158,10 @@ ControlReport Actuator::report(double referenceVelocity, double referenceLength)
 }
 
 Actuators::Actuators(IncompressibleFlow& flow, const ActuationSettings& settings) : flow_(flow) {
-    const auto& patches = flow.mesh().patches();
     for (const ActuatorSettings& s : settings.actuators) {
         actuators_.emplace_back(flow.U(), s);
         for (const std::string& name : actuators_.back().patches())
-            for (Label p = 0; p < static_cast<Label>(patches.size()); ++p)
-                if (patches[p].name == name)
-                    patchIds_.push_back(p);
+            patchIds_.push_back(flow.mesh().findPatch(name));
     }
 }
 
