@@ -2,7 +2,9 @@
 # Training throughput of dfTrain on the paper's plant: actions (environment steps) per second,
 # flow time steps per second, SAC updates per second, the share of wall time spent in the
 # flows (CFD, side by side) and in the agent (acting, lifting, learning), and what a training of
-# 600 episodes of 100 actions would take at that rate.
+# 600 episodes of 100 actions would take: the flows' time per action plus the agent's time per
+# update, once per action (a training learns at every action after its warm-up; the measurement's
+# first 512 actions do not learn, so its own rate would flatter it).
 #
 #   bench/trainingThroughput.sh [-t TUTORIAL] [-v "VARIANTS"] [-g PRESET] [-e "1 2"] [-n EPISODES] [-b BUILD_BIN]
 #
@@ -67,7 +69,11 @@ PY
     "$bin/dfTrain" -case "$dir" > "$dir/log.train"
     line=$(grep "^throughput" "$dir/log.train")
     read -r actions steps updates flow agent < <(echo "$line" | sed -E 's/throughput: ([0-9.]+) actions\/s \(([0-9.]+) flow steps\/s\), ([0-9.]+) SAC updates\/s; wall time in the flows ([0-9.]+) %, in the agent ([0-9.]+) %/\1 \2 \3 \4 \5/')
-    hours=$(python3 -c "print(f'{600 * 100 / $actions / 3600:.2f} h')")
+    hours=$(python3 -c "
+wall = $episodes * 100 / $actions                      # the measurement's wall time [s]
+flowPerAction = wall * $flow / 100 / ($episodes * 100)
+agentPerUpdate = wall * $agent / 100 / max($updates * wall, 1)
+print(f'{600 * 100 * (flowPerAction + agentPerUpdate) / 3600:.2f} h')")
     printf "%-8s %-22s %-13s %-11s %-13s %-10s %-8s %-8s %-12s\n" "$cells" "$variant" "$n" "$actions" "$steps" \
       "$updates" "$flow" "$agent" "$hours"
   done
