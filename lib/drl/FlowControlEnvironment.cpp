@@ -34,6 +34,7 @@ FlowCaseOptions environmentOptions(const std::filesystem::path& caseDir, const E
     FlowCaseOptions o;
     o.startTime = s.initialTime ? *s.initialTime : CaseDirectory(caseDir).latestTime();
     o.functionObjects = false;
+    o.requireOwnPlant = true; // episodes start from a developed flow of this case's plant (run/PlantRecord.hpp)
     return o;
 }
 

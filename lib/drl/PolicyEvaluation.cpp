@@ -34,6 +34,7 @@ EvaluationCase prepareEvaluationCase(const std::filesystem::path& caseDir, const
         throw IOError(fmt::format("there is no policy file '{}' (dfTrain writes training/policy)", plan.policy.string()));
 
     result.dir = plan.output;
+    result.plantReference = source.root() / CaseDirectory::timeName(source.times().front(), 8);
     checkOutputFolderPlace(result.dir, caseDir, "-output");
     if (pathIsWithin(plan.policy, result.dir))
         throw InputError(fmt::format("-output '{}' holds the policy '{}': refusing to replace it",

@@ -23,6 +23,7 @@ struct EvaluationPlan {
 struct EvaluationCase {
     std::filesystem::path dir;
     double startTime = 0.0, endTime = 0.0;
+    std::filesystem::path plantReference; // the training case's earliest folder: its U defines the plant
 };
 
 /// Builds the evaluation case; errors name the training case's files. `plan.output` is replaced

@@ -8,6 +8,7 @@
 #include "io/Dictionary.hpp"
 #include "linalg/LinearSolver.hpp"
 #include "mesh/PolyMeshIO.hpp"
+#include "run/PlantRecord.hpp"
 
 namespace dfdrl {
 
@@ -93,6 +94,10 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
     VolField U = readVolField(timeDir / "U", "U", *mesh_, 3, velocityDimensions);
     VolField p = readVolField(timeDir / "p", "p", *mesh_, 1, kinematicPressureDimensions);
     flow_ = std::make_unique<IncompressibleFlow>(*mesh_, *time_, std::move(U), std::move(p), settings);
+    if (options.requireOwnPlant)
+        checkStateBelongsToPlant(case_.root(),
+                                 options.plantReference.value_or(case_.root() / time_->timeName(case_.times().front())),
+                                 timeDir, *flow_);
     time_->checkStepCount(startTime_);
     flow_->setTime(startTime_, time_->nearestIndex(startTime_));
     const bool hasPhi = std::filesystem::exists(timeDir / "phi");
@@ -203,6 +208,7 @@ void FlowCase::writeTime() const {
                        name);
         if (flow_->settings().semiImplicitConvection)
             writeFaceFlux(*mesh_, flow_->oldFlux(), partial / "phi_0", name, "phi_0");
+        writePlantRecord(partial, *flow_);
         if (flow_->hasPressureIncrement()) // the correctors' start, and the pressure the function objects read
             writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(), kinematicPressureDimensions,
                            partial / "pressureIncrement", name);

@@ -109,7 +109,7 @@ TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
     const RunResult averaged = app("dfEval", dir, "-actions 2");
     ASSERT_EQ(averaged.status, 0) << averaged.output;
     EXPECT_FALSE(fs::exists(out / "4/UMean"));
-    EXPECT_FALSE(fs::exists(out / "4/uniform"));
+    EXPECT_FALSE(fs::exists(out / "4/uniform/functionObjects"));
     const std::string state = readFile(out / "4.05/uniform/functionObjects/fieldAverage1");
     const std::size_t at = state.find("U: ");
     ASSERT_NE(at, std::string::npos) << state;
@@ -189,6 +189,48 @@ TEST(DrlApplications, BadInputIsAClearError) {
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("policy"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("4"), std::string::npos) << r.output;
+}
+
+// The episodes' developed flow must be this plant's: a training of a case whose ν or inlet was edited after
+// its uncontrolled run is refused (naming the case's file, line and key, and the state's value); a state
+// without the record (written before it existed) is used with a warning.
+TEST(DrlApplications, AStateOfAnotherPlantIsRefused) {
+    const fs::path dir = trainingCase("otherPlant", 2);
+    const fs::path record = dir / "4/uniform/flowProperties";
+    ASSERT_TRUE(fs::exists(record));
+    EXPECT_NE(readFile(record).find("nu: 0.001"), std::string::npos) << readFile(record);
+    ASSERT_EQ(app("dfTrain", dir).status, 0); // a policy for dfEval below
+    fs::rename(dir / "training", dir / "trained");
+
+    substituteInFile(dir / "constant/transportProperties", "nu: 1.0e-3", "nu: 2.0e-4");
+    RunResult r = app("dfTrain", dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("constant/transportProperties:2:nu: 0.0002, but the state this run starts from"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("was computed with nu 0.001"), std::string::npos) << r.output;
+    r = app("dfEval", dir, "-policy " + (dir / "trained/policy").string());
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("transportProperties:2:nu: 0.0002, but the state this run starts from"),
+              std::string::npos)
+        << r.output;
+    substituteInFile(dir / "constant/transportProperties", "nu: 2.0e-4", "nu: 1.0e-3");
+
+    substituteInFile(dir / "0/U", "Um              1.5;", "Um              1.2;");
+    for (const char* application : {"dfTrain", "dfEval"}) {
+        r = app(application, dir, std::string(application) == "dfEval" ? "-policy " + (dir / "trained/policy").string() : "");
+        EXPECT_NE(r.status, 0) << application;
+        EXPECT_NE(r.output.find("0/U:22:boundaryField.inlet.Um: '1.2', but the state this run starts from was "
+                                "computed with '1.5'"),
+                  std::string::npos)
+            << application << ": " << r.output;
+    }
+    substituteInFile(dir / "0/U", "Um              1.2;", "Um              1.5;");
+
+    fs::remove(record);
+    r = app("dfTrain", dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("has no uniform/flowProperties"), std::string::npos) << r.output;
 }
 
 TEST(DrlApplications, ResumeWithOtherEnvironmentsSensorsOrActuatorsIsRefused) {

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <set>
+#include <vector>
 
 #include "../control/PlantCase.hpp"
 #include "drl/DrlTraining.hpp"
@@ -81,16 +82,21 @@ TEST(Re100QuickTutorial, AllrunRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
         fs::remove_all(dir);
 }
 
-/// The installed tutorial `name` as a user runs it, from the developed coarse flow (t = 4, which
-/// stands in for its mesh and uncontrolled run) with a training of two episodes of four actions:
-/// what is checked is its Allrun and its files.  `endTime`, `episodes`: the lines as shipped.
+/// The installed tutorial `name` as a user runs it on the coarse mesh (which stands in for its own), with a
+/// training of two episodes of four actions: what is checked is its Allrun and its files.  Re100 starts from the
+/// developed coarse flow (t = 4, its own plant's: it stands in for the uncontrolled run too); the others run their
+/// uncontrolled flow to t = 4 themselves, since dfTrain refuses a state of another ν.  `endTime`, `episodes`: the
+/// lines as shipped.
 void expectInstalledTutorialRuns(const std::string& name, const std::string& endTime, const std::string& episodes) {
     const fs::path prefix = installedPrefix();
     const fs::path dir = copyOfTutorial(prefix / "share/dfdrl/tutorials/cylinder2D" / name);
     const std::set<std::string> before = filesBelow(dir);
 
     const fs::path& developed = developedCase();
-    for (const char* part : {"constant/polyMesh", "4", "postProcessing"})
+    const std::vector<std::string> parts =
+        name == "Re100" ? std::vector<std::string>{"constant/polyMesh", "4", "postProcessing"}
+                        : std::vector<std::string>{"constant/polyMesh"};
+    for (const std::string& part : parts)
         fs::copy(developed / part, dir / part, fs::copy_options::recursive);
     substituteInFile(dir / "system/controlDict", endTime, "endTime: 4 ");
     substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 4");

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
         log::info("evaluation case: {}", evaluation.dir.string());
 
         // The run, as cylinderFoamDRL does it.
-        FlowCase flowCase(evaluation.dir);
+        FlowCase flowCase(evaluation.dir, {.requireOwnPlant = true, .plantReference = evaluation.plantReference});
         const std::unique_ptr<FlowControl> control = FlowControl::read(flowCase);
         for (const std::string& line : flowCase.describe())
             log::info("{}", line);
