@@ -47,20 +47,20 @@ std::vector<std::vector<std::string>> rows(const std::string& text) {
 TEST(MeshStudyCase, AllrunRunsEachGridAndContinuesAStoppedRun) {
     const fs::path caseDir = copyOfMeshStudy();
     const std::string allrun = "DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string();
-    // gridI stopped at t = 0.02 (as at the end of a session), then the study to t = 0.04.
-    RunResult r = run(allrun + " -grids 'coarse gridI' -endTime 0.02 -window 0.01");
+    // gridI stopped at t = 0.05 (as at the end of a session), then the study to t = 0.1.
+    RunResult r = run(allrun + " -grids 'coarse gridI' -endTime 0.05 -window 0.025");
     ASSERT_EQ(r.status, 0) << r.output;
-    r = run(allrun + " -grids 'coarse gridI' -endTime 0.04 -window 0.02");
+    r = run(allrun + " -grids 'coarse gridI' -endTime 0.1 -window 0.05");
     ASSERT_EQ(r.status, 0) << r.output;
 
     const fs::path gridI = caseDir / "run.Re1000.gridI";
     EXPECT_NE(readFile(gridI / "system/cylinderMeshDict").find("preset: gridI "), std::string::npos);
     EXPECT_NE(readFile(gridI / "system/fvSchemes").find("div(phi,U): limitedLinearV 1 "), std::string::npos);
     const std::string controlDict = readFile(gridI / "system/controlDict");
-    EXPECT_NE(controlDict.find("deltaT: 2.5e-4 "), std::string::npos) << controlDict;
-    EXPECT_NE(controlDict.find("endTime: 0.04 "), std::string::npos) << controlDict;
-    EXPECT_TRUE(fs::exists(gridI / "postProcessing/forceCoeffs/0.02/coefficient.dat")); // the continued part
-    EXPECT_NE(readFile(gridI / "log.forceSummary").find("window      [0.02, 0.04]"), std::string::npos)
+    EXPECT_NE(controlDict.find("deltaT: 5e-4 "), std::string::npos) << controlDict;
+    EXPECT_NE(controlDict.find("endTime: 0.1 "), std::string::npos) << controlDict;
+    EXPECT_TRUE(fs::exists(gridI / "postProcessing/forceCoeffs/0.05/coefficient.dat")); // the continued part
+    EXPECT_NE(readFile(gridI / "log.forceSummary").find("window      [0.05, 0.1]"), std::string::npos)
         << readFile(gridI / "log.forceSummary");
 
     const auto table = rows(readFile(caseDir / "results/Re1000.dat"));
