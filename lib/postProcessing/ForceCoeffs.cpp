@@ -58,6 +58,11 @@ ForceCoefficients computeForceCoefficients(const FlowView& flow, const std::vect
     return c;
 }
 
+const std::vector<std::string>& forceCoefficientColumns() {
+    static const std::vector<std::string> columns{"Cd", "Cl", "Cd_p", "Cd_v", "Cl_p", "Cl_v"};
+    return columns;
+}
+
 namespace {
 
 /// The controlled conditions of U with their patch names, in patch order.
@@ -73,7 +78,8 @@ std::vector<std::pair<std::string, const ControlledCondition*>> controlledPatche
 std::vector<std::string>
 columnNames(const std::vector<std::pair<std::string, const ControlledCondition*>>& controlled,
             const ForceCoeffsSettings& s) {
-    std::vector<std::string> names{"Time", "Cd", "Cl", "Cd_p", "Cd_v", "Cl_p", "Cl_v"};
+    std::vector<std::string> names{"Time"};
+    names.insert(names.end(), forceCoefficientColumns().begin(), forceCoefficientColumns().end());
     for (const auto& [patch, c] : controlled)
         names.push_back(c->report(s.magUInf, s.lRef).name + "_" + patch);
     return names;

@@ -37,6 +37,9 @@ struct ForceCoeffsSettings {
     static ForceCoeffsSettings read(const Dictionary& d);
 };
 
+/// The columns after Time that every coefficient.dat has: Cd Cl Cd_p Cd_v Cl_p Cl_v.
+const std::vector<std::string>& forceCoefficientColumns();
+
 /// The indices of the patches `names`; an InputError naming function `function` for a patch the mesh lacks.
 std::vector<Label> forcePatchIds(const PolyMesh& mesh, const std::vector<std::string>& names,
                                  const std::string& function);

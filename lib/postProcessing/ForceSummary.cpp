@@ -55,6 +55,8 @@ ForceSummary forceSummary(const ForceHistory& history, const ForceSummarySetting
         s.baselineMeanCd = *baselineMeanCd;
         s.dragReduction = dragReduction(s.meanCd, *baselineMeanCd);
     }
+    if (settings.actions)
+        s.actuation = actuationStatistics(history, *settings.actions, s.from, s.to);
     return s;
 }
 
@@ -100,6 +102,14 @@ std::vector<std::pair<std::string, double>> ForceSummary::entries() const {
         e.emplace_back("baselineMeanCd", *baselineMeanCd);
     if (dragReduction)
         e.emplace_back("dragReduction", *dragReduction);
+    if (!actuation.empty())
+        e.emplace_back("actions", static_cast<double>(actuation.front().actions));
+    for (const ActuationStatistics& a : actuation) {
+        e.emplace_back("mean" + a.column, a.mean);
+        e.emplace_back("meanAbs" + a.column, a.meanAbs);
+        e.emplace_back("rms" + a.column, a.rms);
+        e.emplace_back("meanAbsChange" + a.column, a.meanAbsChange);
+    }
     return e;
 }
 

@@ -4,13 +4,15 @@
 //     St = f · lRef / U∞ with f from the Welch PSD peak of C_L (Spectrum.hpp) and, independently,
 //     from the up-crossings of ⟨C_L⟩ (ForceStatistics.hpp),
 //     drag reduction against a baseline:  DR = 100 · (1 − ⟨C_D⟩ / ⟨C_D⟩_baseline)  [%]
-// (the paper's measure of control performance; positive = less drag).
+// (the paper's measure of control performance; positive = less drag), and, given the action
+// periods, what the actuators did (ActuationStatistics.hpp).
 #include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "postProcessing/ActuationStatistics.hpp"
 #include "postProcessing/ForceHistory.hpp"
 #include "postProcessing/Spectrum.hpp"
 
@@ -22,6 +24,7 @@ struct ForceSummarySettings {
     double lRef = 0.1; // reference length (the cylinder diameter)
     double UInf = 1.0; // reference speed
     WelchSettings welch;
+    std::optional<ActionSampling> actions; // the action periods, for the actuators' statistics
 };
 
 struct ForceSummary {
@@ -35,6 +38,7 @@ struct ForceSummary {
     int periods = 0;                                      // whole lift periods between the up-crossings
     bool shedding = false;                                // the lift fluctuates (ForceStatistics.hpp)
     std::optional<double> baselineMeanCd, dragReduction;  // [%]
+    std::vector<ActuationStatistics> actuation;           // with settings.actions: one per actuator column
 
     /// Why strouhalPsd means nothing, or "" if it is sound: no shedding (a steady lift), or a
     /// Welch segment holding fewer than minPsdPeriods periods of the peak, whose peak then sits in
@@ -42,7 +46,8 @@ struct ForceSummary {
     std::string strouhalPsdCaveat() const;
     static constexpr double minPsdPeriods = 4.0;
 
-    /// name/value pairs in a fixed order, for the table and summary.dat (absent values omitted).
+    /// name/value pairs in a fixed order, for the table and summary.dat (absent values omitted); an
+    /// actuator column X gives actions, meanX, meanAbsX, rmsX and meanAbsChangeX.
     std::vector<std::pair<std::string, double>> entries() const;
 };
 

@@ -23,8 +23,9 @@ namespace {
 
 
 /// A case folder with system/ and postProcessing/forceCoeffs/0/coefficient.dat sampled every
-/// 0.001 over [0, 10], in the forceCoeffs function object's format.
-fs::path syntheticCase(const std::string& name, double meanCd, double clAmplitude) {
+/// 0.001 over [0, 10], in the forceCoeffs function object's format; with `jet`, a Qstar_jet1 column
+/// that holds +0.2 over even actions of 0.1 (100 rows) and −0.2 over odd ones.
+fs::path syntheticCase(const std::string& name, double meanCd, double clAmplitude, bool jet = false) {
     const fs::path dir = fs::temp_directory_path() / ("dfdrl_forceUtilities_" + name);
     fs::remove_all(dir);
     fs::create_directories(dir / "system");
@@ -33,13 +34,17 @@ fs::path syntheticCase(const std::string& name, double meanCd, double clAmplitud
     std::ofstream out(file);
     out << std::setprecision(12);
     out << "# Force coefficients\n# patches : (cylinder jet1 jet2)\n# magUInf : 1\n# lRef    : 0.1\n"
-           "# Aref    : 0.001\n# rho     : 1\n# \n# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\n";
+           "# Aref    : 0.001\n# rho     : 1\n# \n# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v"
+        << (jet ? "\tQstar_jet1\n" : "\n");
     const double twoPi = 2.0 * std::numbers::pi;
     for (int i = 0; i <= 10000; ++i) {
         const double t = 0.001 * i;
         const double Cd = meanCd + 0.01 * std::sin(2 * twoPi * 3 * t);
         const double Cl = clAmplitude * std::sin(twoPi * 3 * t);
-        out << t << '\t' << Cd << '\t' << Cl << '\t' << 0.9 * Cd << '\t' << 0.1 * Cd << '\t' << Cl << "\t0\n";
+        out << t << '\t' << Cd << '\t' << Cl << '\t' << 0.9 * Cd << '\t' << 0.1 * Cd << '\t' << Cl << "\t0";
+        if (jet)
+            out << '\t' << ((i / 100) % 2 == 0 ? 0.2 : -0.2);
+        out << '\n';
     }
     return dir;
 }
@@ -145,6 +150,22 @@ TEST(ForceUtilities, SummaryReportsMomentsStrouhalAndDragReduction) {
     EXPECT_NEAR(readSummary(dir / "postProcessing/forceCoeffs/forceSummary.dat")["dragReduction"], 20.0, 1e-3);
 }
 
+TEST(ForceUtilities, SummaryOfTheActuatorsOncePerAction) {
+    const fs::path dir = syntheticCase("actuation", 3.2, 1.0, true);
+    const RunResult r = run((binDir / "forceSummary").string() + " -case " + dir.string() + " -from 2 -actionInterval 0.1");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Qstar_jet1"), std::string::npos) << r.output;
+    // The ends of actions 20..100 in [2, 10] (from t = 0): 41 at +0.2, 40 at −0.2, every change 0.4.
+    std::map<std::string, double> s = readSummary(dir / "postProcessing/forceCoeffs/forceSummary.dat");
+    EXPECT_EQ(s["actions"], 81);
+    EXPECT_NEAR(s["meanQstar_jet1"], 0.2 / 81, 1e-12);
+    EXPECT_NEAR(s["meanAbsQstar_jet1"], 0.2, 1e-12);
+    EXPECT_NEAR(s["meanAbsChangeQstar_jet1"], 0.4, 1e-12);
+    // Without -actionInterval, no actuator entries.
+    ASSERT_EQ(run((binDir / "forceSummary").string() + " -case " + dir.string()).status, 0);
+    EXPECT_EQ(readSummary(dir / "postProcessing/forceCoeffs/forceSummary.dat").count("actions"), 0u);
+}
+
 TEST(ForceUtilities, MissingHistoryIsAnErrorNamingTheFile) {
     const fs::path dir = fs::temp_directory_path() / "dfdrl_forceUtilities_empty";
     fs::remove_all(dir);
@@ -171,6 +192,13 @@ TEST(ForceUtilities, BadOptionsAreErrors) {
     r = run((binDir / "forceSummary").string() + " -case " + dir.string() + " -baseline /no/such/place");
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("neither a file, a case folder nor a number"), std::string::npos) << r.output;
+    const fs::path jet = syntheticCase("badActions", 3.2, 1.0, true);
+    r = run((binDir / "forceSummary").string() + " -case " + jet.string() + " -actionStart 1");
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("option -actionStart needs -actionInterval"), std::string::npos) << r.output;
+    r = run((binDir / "forceSummary").string() + " -case " + jet.string() + " -actionInterval 0.0015");
+    EXPECT_NE(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("no row at t = 0.0015"), std::string::npos) << r.output;
     r = run((binDir / "forceSummary").string() + " -case " + (dir / "postProcessing").string());
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("no system/ folder"), std::string::npos) << r.output;

@@ -96,6 +96,10 @@ TEST(DrlApplications, TrainWritesItsOutputsAndEvalRunsThePolicy) {
     EXPECT_TRUE(fs::exists(out / "4.15/U")); // 6 actions of 0.025 from t = 4
     const std::string summary = readFile(out / "postProcessing/forceCoeffs/summary.dat");
     EXPECT_NE(summary.find("dragReduction"), std::string::npos) << summary;
+    // What the jet did at the ends of the actions in the window [4.075, 4.15].
+    EXPECT_NE(summary.find("actions\t4\n"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("meanAbsChangeQstar_jet1\t"), std::string::npos) << summary;
+    EXPECT_NE(eval.output.find("Qstar_jet1 at the ends of 4 actions"), std::string::npos) << eval.output;
     EXPECT_TRUE(fs::exists(out / "postProcessing/forceCoeffs/spectrum/psd.dat"));
     const std::string forces = readFile(out / "postProcessing/forceCoeffs/4/coefficient.dat");
     EXPECT_NE(forces.find("Qstar_jet1"), std::string::npos);

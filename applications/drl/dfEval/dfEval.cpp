@@ -7,7 +7,8 @@
 // like cylinderFoamDRL with the policy as controller (forces with Q*, probes, sensors, fields
 // every writeInterval), then writes postProcessing/forceCoeffs/summary.dat and spectrum/psd.dat
 // there and prints mean C_D, the drag reduction against the stored uncontrolled run, std C_L,
-// C_L rms and St, next to the same figures of the uncontrolled flow.
+// C_L rms and St, next to the same figures of the uncontrolled flow, and what each actuator did
+// (its mean and mean change between actions: postProcessing/ActuationStatistics.hpp).
 #include "run/FlowCase.hpp"
 #include "control/FlowControl.hpp"
 #include "drl/PolicyEvaluation.hpp"
@@ -62,6 +63,9 @@ int main(int argc, char** argv) {
         window.from = args.number("from", 0.5 * (evaluation.startTime + evaluation.endTime));
         window.to = evaluation.endTime;
         ForceSummarySettings before = window;
+        // The actuators once per action, from the evaluation's start (the uncontrolled run has none).
+        if (control)
+            window.actions = ActionSampling{evaluation.startTime, control->stepsPerAction() * flowCase.time().deltaT()};
         before.from = evaluation.startTime - env.baselineWindow;
         before.to = evaluation.startTime;
         const ForceHistory stored = ForceHistory::readFunctionObject(args.caseDir, function);
@@ -104,6 +108,9 @@ int main(int argc, char** argv) {
             return f.strouhalPsdCaveat().empty() ? fmt::format("{:.4f}", f.strouhalPsd) : std::string("n/a");
         };
         log::info("{:<14} {:>14} {:>14}", "St (PSD)", strouhal(uncontrolled), strouhal(s));
+        for (const ActuationStatistics& a : s.actuation)
+            log::info("{} at the ends of {} actions: mean {:.4f}, mean |x| {:.4f}, mean |change| {:.4f}", a.column,
+                      a.actions, a.mean, a.meanAbs, a.meanAbsChange);
         for (const auto& [name, f] : {std::pair{"uncontrolled", &uncontrolled}, std::pair{"policy", &s}})
             if (const std::string caveat = f->strouhalPsdCaveat(); !caveat.empty())
                 log::warning("{}: {}", name, caveat);

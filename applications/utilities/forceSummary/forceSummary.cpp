@@ -3,11 +3,13 @@
 //
 //   forceSummary -case DIR [-function forceCoeffs] [-from T] [-to T]
 //                [-baseline FILE_OR_CASE_OR_NUMBER] [-baselineFrom T] [-baselineTo T]
-//                [-lRef L] [-UInf U] [-segment T] [-overlap F]
+//                [-lRef L] [-UInf U] [-segment T] [-overlap F] [-actionInterval T [-actionStart T]]
 //
 // Reads postProcessing/<function>/<startTime>/coefficient.dat of every start time (restarts
 // merged), prints a table and writes postProcessing/<function>/forceSummary.dat (one "key value"
-// line per quantity; not summary.dat, which is dfEval's in an evaluation case).  The formulas:
+// line per quantity; not summary.dat, which is dfEval's in an evaluation case).  With
+// -actionInterval, also what the actuators (the Qstar_/omega_ columns) did, sampled at the end of
+// every action period (lib/postProcessing/ActuationStatistics.hpp).  The formulas:
 // lib/postProcessing/ForceSummary.hpp and docs/post-processing.md.
 #include <charconv>
 #include <cmath>
@@ -61,6 +63,9 @@ int main(int argc, char** argv) {
         {"UInf", true, "reference speed for St (default: the file header's magUInf, else 1)"},
         {"segment", true, "Welch segment length for St from the PSD (default: a quarter of the window)"},
         {"overlap", true, "Welch segment overlap fraction (default: 0.5)"},
+        {"actionInterval", true, "duration of one action (steps per action x deltaT): also the actuators' mean and "
+                                 "mean change between actions"},
+        {"actionStart", true, "time the first action period starts (default: the history's start time)"},
     };
     return runApplication(argc, argv, "forceSummary",
                           "Mean, std, rms, maxima, Strouhal number and drag reduction of the force coefficients.",
@@ -78,6 +83,12 @@ int main(int argc, char** argv) {
         if (args.has("segment") && !(settings.welch.segmentTime > 0.0))
             throw InputError(fmt::format("option -segment: must be positive, not {}", settings.welch.segmentTime));
         settings.welch.overlap = args.number("overlap", settings.welch.overlap);
+
+        if (args.has("actionInterval"))
+            settings.actions = ActionSampling{args.number("actionStart", history.startTime()),
+                                              args.positiveNumber("actionInterval", 1.0)};
+        else if (args.has("actionStart"))
+            throw InputError("option -actionStart needs -actionInterval");
 
         std::optional<double> baseline;
         std::string baselineSource;
@@ -101,6 +112,9 @@ int main(int argc, char** argv) {
                       s.frequencyCrossings, s.periods);
         else
             log::info("  St (up-crossings)  n/a (fewer than two lift periods)");
+        for (const ActuationStatistics& a : s.actuation)
+            log::info("  {:<18} mean {:.6g}, mean |x| {:.6g}, rms {:.6g}, mean |change| {:.6g} ({} actions)", a.column,
+                      a.mean, a.meanAbs, a.rms, a.meanAbsChange, a.actions);
         if (s.dragReduction)
             log::info("  drag reduction     {:.4g} %  (baseline <Cd> = {:.6g}, {})", *s.dragReduction,
                       *s.baselineMeanCd, baselineSource);
