@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -23,6 +24,7 @@
 #include "core/Version.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/OutputFolder.hpp"
+#include "postProcessing/ForceSummary.hpp"
 #include "postProcessing/SensorLayout.hpp"
 
 namespace dfdrl {
@@ -103,17 +105,35 @@ SweepResult measureResult(const fs::path& sub) {
         r.meanCd += rows[i][4] / n;
         r.stdCl += rows[i][6] / n;
     }
-    std::ifstream summary(sub / "evaluation/postProcessing/forceCoeffs/summary.dat");
-    bool found = false;
-    for (std::string key; summary >> key;) {
-        if (key == "dragReduction") {
-            summary >> r.dragReduction;
-            found = true;
-        }
-    }
-    if (!found)
-        throw IOError(fmt::format("{}: dfEval left no dragReduction in its summary", sub.string()));
+    const fs::path summary = sub / "evaluation/postProcessing/forceCoeffs/summary.dat";
+    const std::map<std::string, double> evaluation = readForceSummaryEntries(summary);
+    if (!evaluation.contains("dragReduction"))
+        throw IOError(fmt::format("{}: dfEval left no dragReduction in its summary", summary.string()));
+    r.dragReduction = evaluation.at("dragReduction");
     return r;
+}
+
+/// What dfEval measured of an entry's policy, from its results/forceSummary.dat: the lift, and how much the
+/// first actuator changes between actions (NaN from a dfEval before the actuators' statistics).
+struct EvaluationFigures {
+    double meanCl = 0, stdCl = 0;
+    double actuationChange = std::numeric_limits<double>::quiet_NaN();
+};
+
+EvaluationFigures evaluationFigures(const fs::path& results) {
+    const fs::path file = results / "forceSummary.dat";
+    const std::map<std::string, double> s = readForceSummaryEntries(file);
+    for (const char* key : {"meanCl", "stdCl"})
+        if (!s.contains(key))
+            throw InputError(fmt::format("{}: no {} (dfEval's summary of the entry's policy)", file.string(), key));
+    EvaluationFigures f{.meanCl = s.at("meanCl"), .stdCl = s.at("stdCl")};
+    // The keys follow ForceSummary::entries(): actions, then meanX, meanAbsX, rmsX, meanAbsChangeX per column X.
+    for (const auto& [key, value] : s)
+        if (key.starts_with("meanAbsChange")) {
+            f.actuationChange = value; // the map's order: the first column alphabetically, Qstar_jet1 before jet2
+            break;
+        }
+    return f;
 }
 
 fs::path resultsOf(const fs::path& caseDir, const SweepEntry& entry) { return caseDir / "sweep" / entry.name / "results"; }
@@ -373,8 +393,10 @@ const SweepEntry& findEntry(const SweepPlan& plan, const std::string& name) {
 
 std::size_t writeSweepSummary(const fs::path& caseDir, const SweepPlan& plan) {
     std::string text = "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
-                       "dfEval's drag reduction [%]\n# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl"
-                       "\tdragReduction\n";
+                       "dfEval's drag reduction [%], mean and std of C_L, and the mean |change| between actions of "
+                       "its first actuator (Qstar_jet1 for the jets; nan if its summary predates it)\n"
+                       "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"
+                       "\tevaluationMeanCl\tevaluationStdCl\tactuationChange\n";
     std::size_t rows = 0;
     std::map<std::string, std::vector<std::string>> builds; // build → entries
     for (const SweepEntry& e : plan.entries) {
@@ -384,9 +406,10 @@ std::size_t writeSweepSummary(const fs::path& caseDir, const SweepPlan& plan) {
         checkResults(caseDir, e, plan, results);
         const SweepResult r = readResult(results);
         builds[r.build.empty() ? "unrecorded" : r.build].push_back(e.name);
-        text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\n", e.name, e.layout,
-                            e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn, r.stdCl,
-                            r.dragReduction);
+        const EvaluationFigures f = evaluationFigures(results);
+        text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\t{:.6g}\t{:.6g}\t{:.6g}\n", e.name,
+                            e.layout, e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn,
+                            r.stdCl, r.dragReduction, f.meanCl, f.stdCl, f.actuationChange);
         ++rows;
     }
     writeFileAtomically(caseDir / "sweep/summary.dat", text);

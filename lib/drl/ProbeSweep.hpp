@@ -30,8 +30,8 @@
 //   settings/           the constant/ and system/ dictionaries the entry ran with
 //
 // An entry with results/result.dat is finished and skipped.  sweep/summary.dat holds a row per
-// finished entry (name, layout, parameter, state, seed, meanCd, return, stdCl, dragReduction), read
-// from the results folders only; an entry whose settings differ from what the sweep would give it
+// finished entry (name, layout, parameter, state, seed, meanCd, return, stdCl, dragReduction, and
+// dfEval's evaluationMeanCl, evaluationStdCl, actuationChange), read from the results folders only; an entry whose settings differ from what the sweep would give it
 // now is refused (the file and key named), so one summary never mixes two setups.
 //
 // Entries can run anywhere (probeSweep -entry NAME on another machine or as a job-array task) and be

@@ -1,7 +1,10 @@
 #include "postProcessing/ForceSummary.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
+#include "core/Application.hpp"
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "postProcessing/ForceStatistics.hpp"
@@ -111,6 +114,27 @@ std::vector<std::pair<std::string, double>> ForceSummary::entries() const {
         e.emplace_back("meanAbsChange" + a.column, a.meanAbsChange);
     }
     return e;
+}
+
+std::map<std::string, double> readForceSummaryEntries(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in)
+        throw IOError(fmt::format("cannot read {}", file.string()));
+    std::map<std::string, double> entries;
+    int lineNumber = 0;
+    for (std::string line; std::getline(in, line);) {
+        ++lineNumber;
+        if (line.empty() || line.front() == '#')
+            continue;
+        std::istringstream fields(line);
+        std::string key, value;
+        fields >> key >> value;
+        const std::optional<double> number = parseNumber(value);
+        if (key.empty() || !number)
+            throw InputError(fmt::format("{}:{}: expected 'key value', not '{}'", file.string(), lineNumber, line));
+        entries[key] = *number;
+    }
+    return entries;
 }
 
 void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary, const std::string& sources,

@@ -8,6 +8,7 @@
 // periods, what the actuators did (ActuationStatistics.hpp).
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,6 +64,10 @@ ForceSummary forceSummary(const ForceHistory& history, const ForceSummarySetting
 /// empty: no baseline line.
 void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary, const std::string& sources,
                        const ForceSummarySettings& settings, const std::string& baselineSource = "");
+
+/// The "key value" lines of a summary.dat (or forceSummary.dat) that writeForceSummary wrote, by key.
+/// IOError naming the file if it cannot be read, InputError naming file:line for a value that is no number.
+std::map<std::string, double> readForceSummaryEntries(const std::filesystem::path& file);
 
 /// ⟨C_D⟩ of a baseline history over [from, to] clipped to the history's own range.
 double meanDrag(const ForceHistory& history, double from, double to);

@@ -2,6 +2,8 @@
 // others, entries run apart and collected, and errors that name the sweep dictionary's line.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../control/PlantCase.hpp"
 #include "drl/ProbeSweep.hpp"
 #include "core/Version.hpp"
@@ -51,6 +53,26 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
     const fs::path sub = dir / "sweep/L_III-theta150-vanilla-seed5";
     EXPECT_NE(readFile(dir / "sweep/summary.dat").find("L_III-theta150-vanilla-seed5\tL_III\ttheta 150\tvanilla\t5"),
               std::string::npos);
+    // The row carries dfEval's lift and the jets' change between actions, from the entry's forceSummary.dat.
+    {
+        const std::string text = readFile(dir / "sweep/summary.dat");
+        const std::size_t at = text.find("L_III-theta150-vanilla-seed5\t");
+        ASSERT_NE(at, std::string::npos) << text;
+        std::vector<std::string> fields;
+        std::istringstream row(text.substr(at, text.find('\n', at) - at));
+        for (std::string field; std::getline(row, field, '\t');)
+            fields.push_back(field);
+        ASSERT_EQ(fields.size(), 12u) << text;
+        const std::string evaluation = readFile(sub / "results/forceSummary.dat");
+        const auto value = [&](const std::string& key) {
+            const std::size_t k = evaluation.find("\n" + key + "\t");
+            return k == std::string::npos ? std::nan("") : std::stod(evaluation.substr(k + key.size() + 2));
+        };
+        EXPECT_NEAR(std::stod(fields[9]), value("meanCl"), 1e-5 * (1 + std::abs(value("meanCl")))) << text;
+        EXPECT_NEAR(std::stod(fields[10]), value("stdCl"), 1e-5 * value("stdCl")) << text;
+        EXPECT_NEAR(std::stod(fields[11]), value("meanAbsChangeQstar_jet1"), 1e-5 * value("meanAbsChangeQstar_jet1"))
+            << evaluation;
+    }
     // The sub-case shares the mesh and the stored state, and sees its own layout.
     EXPECT_TRUE(fs::is_symlink(sub / "constant/polyMesh"));
     EXPECT_TRUE(fs::is_symlink(sub / "4"));

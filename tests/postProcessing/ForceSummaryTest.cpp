@@ -8,6 +8,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "../ErrorMessage.hpp"
 #include "core/Error.hpp"
 #include "postProcessing/ForceStatistics.hpp"
 #include "postProcessing/ForceSummary.hpp"
@@ -150,4 +151,22 @@ TEST(ForceSummary, StrouhalCaveatForShortWindowsAndSteadyLift) {
     std::stringstream text;
     text << in.rdbuf();
     EXPECT_NE(text.str().find("# warning : StPsd: the lift does not fluctuate"), std::string::npos) << text.str();
+}
+
+TEST(ForceSummary, SummaryFileReadsBackWhatWasWritten) {
+    const ForceHistory h = ForceHistory::readFile(syntheticHistory("readBack", 20, 2.5, 0.01));
+    ForceSummarySettings settings;
+    const ForceSummary s = forceSummary(h, settings, 4.0);
+    const fs::path file = fs::temp_directory_path() / "dfdrl_forceSummary_readBack" / "summary.dat";
+    writeForceSummary(file, s, "synthetic", settings, "given");
+    const std::map<std::string, double> read = readForceSummaryEntries(file);
+    ASSERT_EQ(read.size(), s.entries().size());
+    for (const auto& [key, value] : s.entries())
+        EXPECT_NEAR(read.at(key), value, 1e-9 * (1 + std::abs(value))) << key;
+    // A line that is not "key value" is named with its line.
+    std::ofstream(file, std::ios::app) << "stdCl\tabc\n";
+    const std::string message = test::errorOf([&] { readForceSummaryEntries(file); });
+    EXPECT_NE(message.find(file.string() + ":"), std::string::npos) << message;
+    EXPECT_NE(message.find("expected 'key value'"), std::string::npos) << message;
+    EXPECT_THROW(readForceSummaryEntries(file.parent_path() / "none.dat"), IOError);
 }
