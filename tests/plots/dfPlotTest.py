@@ -167,7 +167,30 @@ class DfPlotTest(unittest.TestCase):
         self.plots("psd", case, "-segment", "0.25", size=(1650, 690))
 
     def test_sweepAgainstThetaAndN(self):
-        self.plots("sweep", fixtures.sweepCase(self.dir), size=(1650, 1950))
+        png = os.path.join(self.dir, "sweep.png")
+        r = self.run_dfPlot("sweep", "-case", fixtures.sweepCase(self.dir), "-title", "A study", "-output", png)
+        self.assertPlots(r, png, (1650, 1950))
+        # the 147 wake probes have no θ or N: they are the reference lines, one per state
+        self.assertIn("L_I (DF, vanilla) drawn as horizontal lines", r.stdout)
+
+    def test_sweepMetricsOfTodaysAndOlderSummaries(self):
+        """dfEval's std C_L and the jets' change between actions where the summary has them; an older
+        summary's training std C_L instead, and no actuation (NaN, a panel that says so)."""
+        dfPlot = loadDfPlot()
+        today = dfPlot.Table(os.path.join(fixtures.sweepCase(self.dir), "sweep", "summary.dat"), text=True)
+        values, source = dfPlot.sweepMetric(today, "evaluationStdCl", "stdCl", "dfEval")
+        self.assertEqual(source, "dfEval")
+        self.assertTrue(np.allclose(values, today.column("evaluationStdCl")))
+        change, _ = dfPlot.sweepMetric(today, "actuationChange", None, "dfEval")
+        self.assertTrue(np.isnan(change[0]) and np.isfinite(change[1]))  # L_III seed 0 was evaluated before
+        older = dfPlot.Table(os.path.join(fixtures.sweepCase(self.dir, collected=True), "sweep", "summary.dat"),
+                             text=True)
+        values, source = dfPlot.sweepMetric(older, "evaluationStdCl", "stdCl", "dfEval")
+        self.assertEqual(source, "last 10 training episodes")
+        self.assertTrue(np.allclose(values, older.column("stdCl")))
+        change, source = dfPlot.sweepMetric(older, "actuationChange", None, "dfEval")
+        self.assertIsNone(source)
+        self.assertTrue(np.isnan(change).all())
 
     def test_collectedSweepFromResultsFolders(self):
         # entries run elsewhere and copied back: only their results/ folders, no training/ or constant/

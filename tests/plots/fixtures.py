@@ -148,9 +148,16 @@ def sweepCase(root, collected=False):
     results/ folders (learning curves, settings/constant/sensorProperties), as probeSweep -collect finds
     them when they were run elsewhere."""
     case = os.path.join(root, "collectedSweepCase" if collected else "sweepCase")
-    rows = ["# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then dfEval's drag "
-            "reduction [%]", "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"]
+    # The collected case has the summary of a probeSweep before 2026-12-24 (no dfEval lift or actuation
+    # columns); the other one today's, with L_I entries (no θ or N: drawn as reference lines) and one
+    # entry evaluated before the actuation was recorded (nan).
+    header = "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"
+    if not collected:
+        header += "\tevaluationMeanCl\tevaluationStdCl\tactuationChange"
+    rows = ["# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then dfEval's", header]
     layouts = [("L_III", f"theta {th}", f"-theta{th}") for th in (0, 90, 180)] + [("L_II", "N 4", "-N4"), ("L_II", "-", "")]
+    if not collected:
+        layouts.append(("L_I", "-", ""))
     for layout, parameter, suffix in layouts:
         for state, tag, gain in (("dynamicFeature", "DF", 15), ("vanilla", "vanilla", 8)):
             for seed in range(3):
@@ -160,13 +167,16 @@ def sweepCase(root, collected=False):
                 if tag == "DF":  # the newer trainings: with evaluations and diagnostics
                     evaluationCurve(os.path.join(os.path.dirname(curve), "evaluation.dat"), 30, 5, seed, gain + seed)
                     diagnostics(os.path.join(os.path.dirname(curve), "diagnostics.dat"), 30, seed)
-                if parameter == "-":
+                if parameter == "-" and layout == "L_II":
                     write(os.path.join(case, "sweep", name, *(("results", "settings") if collected else ()), "constant",
                                        "sensorProperties"), "# written by probeSweep\n{layout: L_II, N: 8}\n")
                 ret = gain + seed - 3 * (parameter == "theta 0")
                 cd = CD_BASELINE - 0.012 * (ret + 15) / 2
                 rows.append(f"{name}\t{layout}\t{parameter}\t{state}\t{seed}\t{cd:.6g}\t{ret:.6g}\t{0.9 - 0.01 * ret:.6g}"
                             f"\t{100 * (1 - cd / CD_BASELINE):.4g}")
+                if not collected:
+                    change = "nan" if (layout, seed) == ("L_III", 0) else f"{0.02 * ret:.6g}"
+                    rows[-1] += f"\t{0.1 * (seed - 1):.6g}\t{0.8 - 0.02 * ret:.6g}\t{change}"
     write(os.path.join(case, "sweep", "summary.dat"), "\n".join(rows) + "\n")
     return case
 

@@ -279,6 +279,11 @@ GROUP_COLOURS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange",
                  "tab:pink", "tab:olive", "tab:gray"]
 
 
+def figureTitle(args, what, caseDir=None):
+    """A figure's title: -title if given, else what it shows and the case it is of."""
+    return args.get("title", f"{what} — {caseName(args.caseDir if caseDir is None else caseDir)}")
+
+
 def caseName(caseDir):
     """The case as the figures' titles name it: the path as given, shortened from the left."""
     path = os.path.normpath(caseDir)
@@ -585,7 +590,7 @@ def plotLearning(args):
     for ax in axes[1:]:
         if any(line.get_linestyle() == "--" for line in ax.get_lines()):
             ax.legend(handles=[line for line in ax.get_lines() if line.get_linestyle() == "--"], loc="best")
-    fig.suptitle(f"Learning curves — {caseName(args.caseDir)}")
+    fig.suptitle(figureTitle(args, "Learning curves"))
     output = args.output("learning")
     save(fig, output, args.dpi)
     # The agents' diagnostics (dfTrain's diagnostics.dat) beside it: <output>Diagnostics.<ext>, and
@@ -599,7 +604,8 @@ def plotLearning(args):
     for algorithm, groups in diagnostics.items():
         suffix = algorithm if len(diagnostics) > 1 else ""
         plotDiagnostics(groups, algorithm, n, band, stem + "Diagnostics" + suffix + ext, args.dpi,
-                        f"{algorithm} diagnostics — {caseName(args.caseDir)}")
+                        f"{args.get('title', '')}: {algorithm} diagnostics" if args.has("title")
+                        else f"{algorithm} diagnostics — {caseName(args.caseDir)}")
 
 
 # --------------------------------------------------------------------------------------------------
@@ -707,7 +713,7 @@ def plotForces(args):
             if lead > 0:
                 ax.axvline(controlOn, color="k", lw=0.8, ls=":")
         q = c
-        title = f"Forces with and without control — {caseName(caseDir)}"
+        title = figureTitle(args, "Forces with and without control", caseDir)
     else:
         u = uncontrolled.window(t0, t1)
         if u.t.size < 2:
@@ -715,7 +721,7 @@ def plotForces(args):
         for name, ax in zip(("Cd", "Cl"), axes):
             ax.plot(u.t, u[name], color=UNCONTROLLED, lw=1.0, label="uncontrolled")
         q = u
-        title = f"Forces — {caseName(caseDir)}"
+        title = figureTitle(args, "Forces", caseDir)
     axes[0].set_ylabel(r"$C_D$ [-]")
     axes[1].set_ylabel(r"$C_L$ [-]")
     # The first step after a restart or a switch-on kicks C_L far beyond the shedding: clip it.
@@ -921,7 +927,7 @@ def plotPsd(args):
         top.set_xlabel(f"$f$ [Hz]  ($D$ = {ref.lRef:g} m, $U_\\mathrm{{mean}}$ = {ref.UInf:g} m/s)")
         roomForLegend(ax, 0.12 * len(spectra))
         ax.legend(loc="upper right", fontsize=7.5)
-    fig.suptitle(f"Power spectral density of the force coefficients — {caseName(caseDir)}")
+    fig.suptitle(figureTitle(args, "Power spectral density of the force coefficients", caseDir))
     if warnings:  # in the figure, not only on the terminal
         axes[1].text(0.02, 0.02, "\n".join(warnings), transform=axes[1].transAxes, ha="left", va="bottom",
                      fontsize=7, color="tab:red")
@@ -932,10 +938,11 @@ def plotPsd(args):
 # sweep: a probeSweep's summary against θ (L_III) and N (L_II)
 # --------------------------------------------------------------------------------------------------
 
-SWEEP_METRICS = [("meanCd", r"mean $C_D$ [-]", "last 10 training episodes"),
-                 ("return", "return [-]", "last 10 training episodes"),
-                 ("stdCl", r"std $C_L$ [-]", "last 10 training episodes"),
-                 ("dragReduction", "drag reduction [%]", "dfEval")]
+# (column, the column an older summary has instead or None, y label, where it comes from)
+SWEEP_METRICS = [("return", None, "return [-]", "last 10 training episodes"),
+                 ("dragReduction", None, "drag reduction [%]", "dfEval"),
+                 ("evaluationStdCl", "stdCl", r"std $C_L$ [-]", "dfEval"),
+                 ("actuationChange", None, r"mean $|\Delta Q^*|$ between actions [-]", "dfEval")]
 SWEEP_AXES = {"L_III": ("theta", r"sensor angle $\theta$ [°]"), "L_II": ("N", r"number of sensors $N$")}
 
 
@@ -961,63 +968,96 @@ def sweepParameter(summaryPath, name, layout, parameter):
     return float(m.group(1)) if m else None
 
 
+def stateLabel(state):
+    return "DF" if state == "dynamicFeature" else state
+
+
+def sweepMetric(t, metric, fallback, source):
+    """The values of a metric (NaN where missing) and where they come from; an older summary has the
+    fallback column instead (std C_L of the training) or nothing (NaN)."""
+    if t.has(metric):
+        return t.column(metric), source
+    if fallback and t.has(fallback):
+        return t.column(fallback), "last 10 training episodes"
+    return np.full(len(t), np.nan), None
+
+
 def plotSweep(args):
     path = args.get("summary", os.path.join(args.caseDir, "sweep", "summary.dat"))
     t = Table(path, text=True)
-    t.require("name", "layout", "parameter", "state", *[m for m, _, _ in SWEEP_METRICS])
+    t.require("name", "layout", "parameter", "state", "return", "dragReduction")
     if not len(t):
         raise NothingToPlot(f"{path}: no finished entries")
-    values = {m: t.column(m) for m, _, _ in SWEEP_METRICS}
+    metrics = [(m, *sweepMetric(t, m, fallback, source), ylabel) for m, fallback, ylabel, source in SWEEP_METRICS]
     names, layouts, parameters, states = t.text("name"), t.text("layout"), t.text("parameter"), t.text("state")
-    data = {}  # layout -> state -> parameter value -> row indices
-    skipped = []
+    data = {}        # layout -> state -> parameter value -> row indices
+    references = {}  # a layout without θ or N (L_I: the wake probes) -> state -> row indices
     for i, (name, layout, parameter, state) in enumerate(zip(names, layouts, parameters, states)):
         x = sweepParameter(path, name, layout, parameter) if layout in SWEEP_AXES else None
         if x is None:
-            skipped.append(name)
+            references.setdefault(layout, {}).setdefault(state, []).append(i)
             continue
         data.setdefault(layout, {}).setdefault(state, {}).setdefault(x, []).append(i)
-    if skipped:
-        note(f"sweep: not drawn (no θ or N to put them against): {' '.join(skipped)}")
+    if references:
+        note("sweep: " + ", ".join(f"{layout} ({', '.join(stateLabel(s) for s in sorted(byState))})"
+                                   for layout, byState in sorted(references.items())) +
+             " drawn as horizontal lines (no θ or N to put them against)")
     if not data:
         raise NothingToPlot(f"{path}: no L_III or L_II entries")
+    allStates = sorted({s for byState in list(data.values()) + list(references.values()) for s in byState})
+    colourOf = {s: GROUP_COLOURS[k % len(GROUP_COLOURS)] for k, s in enumerate(allStates)}
+    referenceStyles = ["--", ":", "-."]
     columns = [l for l in ("L_III", "L_II") if l in data]
     if len(columns) == 1:
-        fig = figure(10, 7.5)
-        grid = fig.subplots(2, 2).reshape(4, 1)
+        fig = figure(10, 7.5 * len(metrics) / 2)
+        grid = fig.subplots(len(metrics), 1).reshape(len(metrics), 1)
     else:
         fig = figure(11, 13)
-        grid = fig.subplots(4, 2)
+        grid = fig.subplots(len(metrics), 2)
     for c, layout in enumerate(columns):
         key, xlabel = SWEEP_AXES[layout]
-        for r, (metric, ylabel, source) in enumerate(SWEEP_METRICS):
-            ax = grid[r, c] if len(columns) > 1 else grid[r, 0]
-            for k, (state, byX) in enumerate(sorted(data[layout].items())):
-                colour = GROUP_COLOURS[k % len(GROUP_COLOURS)]
-                xs = np.array(sorted(byX))
-                v = [values[metric][byX[x]] for x in xs]
-                mean = np.array([a.mean() for a in v])
-                lo = mean - np.array([a.min() for a in v])
-                hi = np.array([a.max() for a in v]) - mean
-                seeds = max(a.size for a in v)
-                label = (f"{'DF' if state == 'dynamicFeature' else state}: mean of {seeds} seeds, bars min–max"
-                         if seeds > 1 else ('DF' if state == 'dynamicFeature' else state))
-                ax.errorbar(xs, mean, yerr=[lo, hi], color=colour, marker="o", ms=4, capsize=3, lw=1.3, label=label)
-                for x, a in zip(xs, v):
-                    if a.size > 1:
-                        ax.plot(np.full(a.size, x), a, ls="none", marker=".", ms=3, color=colour, alpha=0.5)
+        for r, (metric, values, source, ylabel) in enumerate(metrics):
+            ax = grid[r, c]
             ax.set_xlabel(xlabel)
             ax.set_ylabel(ylabel)
-            ax.set_title(f"{layout}: {ylabel.split(' [')[0]} ({source})", fontsize=9)
+            ax.set_title(f"{layout}: {ylabel.split(' [')[0]}" + (f" ({source})" if source else ""), fontsize=9)
             if key == "theta":
                 ax.set_xticks(np.arange(0, 181, 30))
             else:
                 ax.set_xticks(sorted({x for byX in data[layout].values() for x in byX}))
+            if not np.isfinite(values).any():
+                ax.text(0.5, 0.5, f"no {metric} in {os.path.basename(path)}\n(entries evaluated before it was recorded)",
+                        transform=ax.transAxes, ha="center", va="center", fontsize=8.5, color="0.4")
+                continue
+            for state, byX in sorted(data[layout].items()):
+                xs = np.array(sorted(byX))
+                v = [values[byX[x]] for x in xs]
+                mean = np.array([a.mean() for a in v])
+                lo = mean - np.array([a.min() for a in v])
+                hi = np.array([a.max() for a in v]) - mean
+                seeds = max(a.size for a in v)
+                label = (f"{stateLabel(state)}: mean of {seeds} seeds, bars min–max" if seeds > 1 else stateLabel(state))
+                ax.errorbar(xs, mean, yerr=[lo, hi], color=colourOf[state], marker="o", ms=4, capsize=3, lw=1.3,
+                            label=label)
+                for x, a in zip(xs, v):
+                    if a.size > 1:
+                        ax.plot(np.full(a.size, x), a, ls="none", marker=".", ms=3, color=colourOf[state], alpha=0.5)
+            # The layouts without a θ or N (the 147 wake probes of L_I) as what the sensors are measured against.
+            for k, (refLayout, byState) in enumerate(sorted(references.items())):
+                for state, rows in sorted(byState.items()):
+                    a = values[rows]
+                    if not np.isfinite(a).any():
+                        continue
+                    seeds = f"mean of {a.size} seeds, band min–max" if a.size > 1 else "1 seed"
+                    ax.axhline(np.nanmean(a), color=colourOf[state], ls=referenceStyles[k % len(referenceStyles)],
+                               lw=1.1, label=f"{refLayout} {stateLabel(state)}: {seeds}")
+                    if a.size > 1:
+                        ax.axhspan(np.nanmin(a), np.nanmax(a), color=colourOf[state], alpha=0.08, lw=0)
             if metric == "dragReduction":
                 ax.axhline(0.0, color="k", lw=0.6)
             if r == 0:  # the same lines in every panel
                 ax.legend(loc="best")
-    fig.suptitle(f"Sensor placement sweep — {caseName(args.caseDir)}")
+    fig.suptitle(figureTitle(args, "Sensor placement sweep"))
     save(fig, args.output("sweep"), args.dpi)
 
 
@@ -1427,7 +1467,7 @@ def plotVorticity(args):
     axes[-1].set_xlabel(r"$x$ [m]")
     bar = fig.colorbar(cells, ax=list(axes), orientation="horizontal", extend="both", shrink=0.6, aspect=40)
     bar.set_label(rf"$\omega_z$ [1/s] (clipped at ±{limit:g})")
-    fig.suptitle(f"Vorticity — {caseName(caseDir)}")
+    fig.suptitle(figureTitle(args, "Vorticity", caseDir))
     save(fig, args.output("vorticity"), args.dpi)
 
 
@@ -1461,7 +1501,8 @@ def plotAll(args):
             note(f"all: {name}: skipped ({why})")
             continue
         sub = Arguments(name, {"case": caseDir, "output": os.path.join(folder, name + ".png"),
-                               "dpi": str(args.dpi), **extra})
+                               "dpi": str(args.dpi), **({"title": args.get("title", "")} if args.has("title") else {}),
+                               **extra})
         try:
             PLOTS[name][0](sub)
         except NothingToPlot as e:
@@ -1479,7 +1520,8 @@ def plotAll(args):
 
 COMMON = [("case", "DIR", "case folder (default: the current folder)"),
           ("output", "FILE", "the figure (default: <case>/plots/<plot>.png; .png, .pdf or .svg)"),
-          ("dpi", "N", "resolution of a PNG (default: 150)")]
+          ("dpi", "N", "resolution of a PNG (default: 150)"),
+          ("title", "TEXT", "the figure's title (default: what it shows — the case folder)")]
 
 PLOTS = {
     "learning": (plotLearning, "Learning curves: return, mean C_D and std C_L against the episode, with the "
