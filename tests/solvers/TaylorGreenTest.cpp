@@ -4,8 +4,9 @@
 // viscosity.  The walls carry the exact (tangential) velocity; the pressure's normal derivative
 // is zero on them, and no boundary fixes its level (a reference cell does).  The error at t = 0.5
 // (Δt ∝ h, space and time together) must fall at second order between 16² and 32² cells, on
-// uniform and distorted hexahedra (not yet on triangular prisms: docs/validation.md); and in time alone at a
-// fixed mesh, on all three.
+// uniform and distorted hexahedra, and on triangular prisms with the quadratic face velocity (with a
+// non-orthogonal corrector too on the finer prisms: docs/validation.md); and in time alone at a fixed
+// mesh, on all three.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -204,17 +205,33 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
     EXPECT_LT(std::log2(t32 / t64), 1.2);
     EXPECT_GT(std::log2(d32 / d64), 1.7);
     // With the face fluxes of a quadratic reconstruction the error falls at every refinement (the figures of
-    // docs/validation.md, 16² to 128²).
-    double previous = 0.0;
+    // docs/validation.md, 16² to 128²), at first order on the finer meshes: the non-orthogonal part of the
+    // pressure gradient lags a step without a corrector, an O(Δt) = O(h) error.  With one corrector as well,
+    // at second order or better all the way; a corrector alone, with the default face velocity, stalls.
+    double previous = 0.0, previousCorrected = 0.0;
     for (int n : {16, 32, 64, 128}) {
         const PolyMesh mesh = box(n, true, 0.0);
+        IncompressibleFlowSettings corrected = withSmoothing(1.0, "quadratic");
+        corrected.nNonOrthogonalCorrectors = 1;
         const double e =
             test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")), taylorGreen());
-        std::printf("prisms %d x %d, faceVelocity quadratic: max error %.3e\n", n, n, e);
-        if (previous > 0.0)
+        const double c = test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, corrected), taylorGreen());
+        std::printf("prisms %d x %d, faceVelocity quadratic: max error %.3e; with a corrector %.3e\n", n, n, e, c);
+        if (previous > 0.0) {
             EXPECT_GT(previous / e, 1.7) << n;
+            EXPECT_GT(previousCorrected / c, 3.5) << n; // order > 1.8
+        }
         previous = e;
+        previousCorrected = c;
     }
+    IncompressibleFlowSettings linearCorrected = withSmoothing(1.0, "linear");
+    linearCorrected.nNonOrthogonalCorrectors = 1;
+    const auto linearError = [&](int n) {
+        return test::maxVelocityError(*taylorGreenFlow(box(n, true, 0.0), n, 1, linearCorrected), taylorGreen());
+    };
+    const double l32 = linearError(32), l64 = linearError(64);
+    std::printf("prisms, faceVelocity linear with a corrector: max error %.3e -> %.3e (32² -> 64²)\n", l32, l64);
+    EXPECT_LT(std::log2(l32 / l64), 0.5);
 }
 
 // With the face fluxes of a quadratic reconstruction (projection.faceVelocity: quadratic) the prisms converge:
@@ -227,6 +244,20 @@ TEST(TaylorGreen, SecondOrderOnPrismsWithQuadraticFaceVelocity) {
     };
     test::expectSecondOrder(error(16, true), error(32, true), "on prisms, quadratic face velocity, 16 x 16 -> 32 x 32");
     test::expectSecondOrder(error(16, false), error(32, false), "on hexahedra, quadratic face velocity");
+}
+
+// On the finer prisms the quadratic face velocity alone falls to first order (7.38e-4 -> 3.77e-4, 64² -> 128²): the
+// non-orthogonal part of the pressure gradient lags a step without a corrector, an O(Δt) = O(h) error here, as on
+// distorted hexahedra in time alone (below).  With one corrector: 7.05e-3, 1.01e-3, 1.65e-4, 3.19e-5 on 16² to
+// 128², orders 2.8, 2.6, 2.4.
+TEST(TaylorGreen, SecondOrderOnFinePrismsWithQuadraticFaceVelocityAndACorrector) {
+    auto error = [](int n) {
+        IncompressibleFlowSettings s = withSmoothing(1.0, "quadratic");
+        s.nNonOrthogonalCorrectors = 1;
+        return test::maxVelocityError(*taylorGreenFlow(box(n, true, 0.0), n, 1, s), taylorGreen());
+    };
+    test::expectSecondOrder(error(32), error(64),
+                            "on prisms, quadratic face velocity and a corrector, 32 x 32 -> 64 x 64");
 }
 
 TEST(TaylorGreen, SecondOrderOnUniformHexes) { expectSecondOrder(false, 0.0); }
@@ -304,3 +335,4 @@ TEST(TaylorGreen, SemiImplicitConvectionSchemesSecondOrderInTime) {
     for (const char* scheme : {"linearUpwind", "LUST", "limitedLinearV 1"})
         EXPECT_GT(temporalOrder(false, 0.0, semiImplicit(withScheme(scheme))), 1.7) << scheme;
 }
+
