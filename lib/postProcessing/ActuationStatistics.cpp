@@ -20,36 +20,40 @@ std::vector<std::string> actuatorColumns(const ForceHistory& history) {
 namespace {
 
 /// The rows that end the action periods inside [from, to].
-std::vector<std::size_t> actionEndRows(const ForceHistory& history, const ActionSampling& sampling, double from,
-                                       double to) {
+std::vector<std::size_t> actionEndRows(const ForceHistory& history, const ActionSampling& sampling,
+                                       double from, double to) {
     if (!(sampling.interval > 0.0))
-        throw InputError(fmt::format("actuation statistics of {}: the action interval must be positive, not {}",
-                                     history.describeSources(), sampling.interval));
+        throw InputError(
+            fmt::format("actuation statistics of {}: the action interval must be positive, not {}",
+                        history.describeSources(), sampling.interval));
     const std::vector<double>& t = history.time();
     const double tolerance = 1e-3 * sampling.interval;
-    const long first = std::max(1L, std::lround(std::ceil((from - sampling.start) / sampling.interval - 1e-9)));
+    const long first =
+        std::max(1L, std::lround(std::ceil((from - sampling.start) / sampling.interval - 1e-9)));
     const long last = std::lround(std::floor((to - sampling.start) / sampling.interval + 1e-9));
     std::vector<std::size_t> rows;
     for (long k = first; k <= last; ++k) {
         const double end = sampling.start + static_cast<double>(k) * sampling.interval;
         auto it = std::lower_bound(t.begin(), t.end(), end - tolerance);
         if (it == t.end() || std::abs(*it - end) > tolerance)
-            throw InputError(fmt::format("actuation statistics of {}: no row at t = {:g}, the end of action {} "
-                                         "(every {:g} from {:g}): the history must hold every time step",
-                                         history.describeSources(), end, k, sampling.interval, sampling.start));
+            throw InputError(
+                fmt::format("actuation statistics of {}: no row at t = {:g}, the end of action {} "
+                            "(every {:g} from {:g}): the history must hold every time step",
+                            history.describeSources(), end, k, sampling.interval, sampling.start));
         rows.push_back(static_cast<std::size_t>(it - t.begin()));
     }
     if (rows.empty())
-        throw InputError(fmt::format("actuation statistics of {}: no action period (every {:g} from {:g}) ends in "
-                                     "[{:g}, {:g}]",
-                                     history.describeSources(), sampling.interval, sampling.start, from, to));
+        throw InputError(
+            fmt::format("actuation statistics of {}: no action period (every {:g} from {:g}) ends in "
+                        "[{:g}, {:g}]",
+                        history.describeSources(), sampling.interval, sampling.start, from, to));
     return rows;
 }
 
 } // namespace
 
-std::vector<ActuationStatistics> actuationStatistics(const ForceHistory& history, const ActionSampling& sampling,
-                                                     double from, double to) {
+std::vector<ActuationStatistics> actuationStatistics(const ForceHistory& history,
+                                                     const ActionSampling& sampling, double from, double to) {
     const std::vector<std::string> columns = actuatorColumns(history);
     if (columns.empty())
         return {};

@@ -21,7 +21,7 @@ struct ActionSampling {
 };
 
 struct ActuationStatistics {
-    std::string column;  // e.g. Qstar_jet1
+    std::string column; // e.g. Qstar_jet1
     std::size_t actions = 0;
     double mean = 0, meanAbs = 0, rms = 0;
     double meanAbsChange = 0; // over actions − 1 consecutive pairs (0 for one action)
@@ -33,7 +33,7 @@ std::vector<std::string> actuatorColumns(const ForceHistory& history);
 /// The statistics of every actuator column over the action periods ending in [from, to].  InputError
 /// (naming the file) if `sampling.interval` is not positive, if no period ends in the window, or if a
 /// period's end has no row within a thousandth of the interval (a history not written every step).
-std::vector<ActuationStatistics> actuationStatistics(const ForceHistory& history, const ActionSampling& sampling,
-                                                     double from, double to);
+std::vector<ActuationStatistics> actuationStatistics(const ForceHistory& history,
+                                                     const ActionSampling& sampling, double from, double to);
 
 } // namespace dfdrl

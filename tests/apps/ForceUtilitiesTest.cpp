@@ -152,7 +152,8 @@ TEST(ForceUtilities, SummaryReportsMomentsStrouhalAndDragReduction) {
 
 TEST(ForceUtilities, SummaryOfTheActuatorsOncePerAction) {
     const fs::path dir = syntheticCase("actuation", 3.2, 1.0, true);
-    const RunResult r = run((binDir / "forceSummary").string() + " -case " + dir.string() + " -from 2 -actionInterval 0.1");
+    const RunResult r =
+        run((binDir / "forceSummary").string() + " -case " + dir.string() + " -from 2 -actionInterval 0.1");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("Qstar_jet1"), std::string::npos) << r.output;
     // The ends of actions 20..100 in [2, 10] (from t = 0): 41 at +0.2, 40 at −0.2, every change 0.4.

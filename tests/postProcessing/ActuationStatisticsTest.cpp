@@ -83,11 +83,15 @@ TEST(ActuationStatistics, OnlyTheActionsEndingInTheWindowCount) {
 TEST(ActuationStatistics, ErrorsNameTheFileAndTheMissingRow) {
     const ForceHistory h = ForceHistory::readFile(actionHistory("errors"));
     EXPECT_TRUE(contains(errorOf([&] { actuationStatistics(h, {1.0, 0.0}, 1.0, 2.0); }), "must be positive"));
-    EXPECT_TRUE(contains(errorOf([&] { actuationStatistics(h, {1.0, 0.05}, 1.51, 1.54); }), "no action period"));
+    EXPECT_TRUE(contains(errorOf([&] {
+                             actuationStatistics(h, {1.0, 0.05}, 1.51, 1.54);
+                         }),
+                         "no action period"));
     // Written every third step: the end of action 1 (t = 1.05) has no row.
     const fs::path sparse = actionHistory("sparse", 3);
-    const std::string message =
-        errorOf([&] { actuationStatistics(ForceHistory::readFile(sparse), {1.0, 0.05}, 1.0, 2.0); });
+    const std::string message = errorOf([&] {
+        actuationStatistics(ForceHistory::readFile(sparse), {1.0, 0.05}, 1.0, 2.0);
+    });
     EXPECT_TRUE(contains(message, sparse.string()));
     EXPECT_TRUE(contains(message, "no row at t = 1.05"));
 }
