@@ -41,6 +41,9 @@ TEST(ApplicationHelp, BenchmarksRefuseBadOptions) {
     EXPECT_NE(threads.status, 0) << threads.output;
     EXPECT_NE(threads.output.find("option -threads: must be a whole number"), std::string::npos)
         << threads.output;
+}
+
+TEST(ApplicationHelp, WriteOpenFoamFieldsNeedsItsTarget) {
     const RunResult to = run((binDir / "writeOpenFoamFields").string() + " -case /nonexistent");
     EXPECT_NE(to.status, 0) << to.output;
     EXPECT_NE(to.output.find("option -to OPENFOAM_CASE is required"), std::string::npos) << to.output;
