@@ -1008,9 +1008,9 @@ def plotSweep(args):
     colourOf = {s: GROUP_COLOURS[k % len(GROUP_COLOURS)] for k, s in enumerate(allStates)}
     referenceStyles = ["--", ":", "-."]
     columns = [l for l in ("L_III", "L_II") if l in data]
-    if len(columns) == 1:
-        fig = figure(10, 7.5 * len(metrics) / 2)
-        grid = fig.subplots(len(metrics), 1).reshape(len(metrics), 1)
+    if len(columns) == 1:  # the four panels in two rows
+        fig = figure(10, 7.5)
+        grid = fig.subplots(2, 2).reshape(4, 1)
     else:
         fig = figure(11, 13)
         grid = fig.subplots(len(metrics), 2)
