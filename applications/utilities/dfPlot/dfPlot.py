@@ -1025,7 +1025,8 @@ def plotSweep(args):
                 ax.set_xticks(np.arange(0, 181, 30))
             else:
                 ax.set_xticks(sorted({x for byX in data[layout].values() for x in byX}))
-            if not np.isfinite(values).any():
+            rows = [i for byX in data[layout].values() for indices in byX.values() for i in indices]
+            if not np.isfinite(values[rows]).any():  # none of this layout's entries has it
                 ax.text(0.5, 0.5, f"no {metric} in {os.path.basename(path)}\n(entries evaluated before it was recorded)",
                         transform=ax.transAxes, ha="center", va="center", fontsize=8.5, color="0.4")
                 continue
