@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "../control/PlantCase.hpp"
 #include "drl/ProbeSweep.hpp"
+#include "postProcessing/ForceSummary.hpp"
 #include "core/Version.hpp"
 
 #include <thread>
@@ -63,15 +65,13 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
         for (std::string field; std::getline(row, field, '\t');)
             fields.push_back(field);
         ASSERT_EQ(fields.size(), 12u) << text;
-        const std::string evaluation = readFile(sub / "results/forceSummary.dat");
-        const auto value = [&](const std::string& key) {
-            const std::size_t k = evaluation.find("\n" + key + "\t");
-            return k == std::string::npos ? std::nan("") : std::stod(evaluation.substr(k + key.size() + 2));
-        };
-        EXPECT_NEAR(std::stod(fields[9]), value("meanCl"), 1e-5 * (1 + std::abs(value("meanCl")))) << text;
-        EXPECT_NEAR(std::stod(fields[10]), value("stdCl"), 1e-5 * value("stdCl")) << text;
-        EXPECT_NEAR(std::stod(fields[11]), value("meanAbsChangeQstar_jet1"), 1e-5 * value("meanAbsChangeQstar_jet1"))
-            << evaluation;
+        const std::map<std::string, double> evaluation =
+            dfdrl::readForceSummaryEntries(sub / "results/forceSummary.dat");
+        const double meanCl = evaluation.at("meanCl"), stdCl = evaluation.at("stdCl");
+        const double change = evaluation.at("meanAbsChangeQstar_jet1");
+        EXPECT_NEAR(std::stod(fields[9]), meanCl, 1e-5 * (1 + std::abs(meanCl))) << text;
+        EXPECT_NEAR(std::stod(fields[10]), stdCl, 1e-5 * stdCl) << text;
+        EXPECT_NEAR(std::stod(fields[11]), change, 1e-5 * change) << text;
     }
     // The sub-case shares the mesh and the stored state, and sees its own layout.
     EXPECT_TRUE(fs::is_symlink(sub / "constant/polyMesh"));
