@@ -5,6 +5,8 @@
 
 #include <fmt/ranges.h>
 
+#include "io/Time.hpp"
+
 namespace dfdrl {
 
 namespace {
@@ -88,13 +90,7 @@ void ActuationSettings::ignore(const Dictionary& d) {
 }
 
 int ActuationSettings::stepsPerAction(double deltaT) const {
-    const double ratio = actionInterval / deltaT;
-    const long steps = std::lround(ratio);
-    if (steps < 1 || std::abs(ratio - steps) > 1e-6 * ratio)
-        throw InputError(intervalLocation,
-                         fmt::format("actionInterval {:g} is not a whole number of time steps of {:g}",
-                                     actionInterval, deltaT));
-    return static_cast<int>(steps);
+    return wholeTimeSteps(actionInterval, deltaT, "actionInterval", intervalLocation);
 }
 
 Eigen::VectorXd ActuationSettings::maxAmplitudes() const {

@@ -3,7 +3,8 @@
 //
 //     r = C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T|,
 //
-// ⟨·⟩_T the mean over the samples of the last action period (one per time step), w = 0.1.
+// ⟨·⟩_T the mean over the samples of the last action period (one per time step; the environment's
+// rewardWindow may set another T), w = 0.1.
 // The lift penalty keeps the agent from the "cheating" strategy of a large steady lift that
 // lowers the drag (paper §4.3.2).  C_D,baseline is the mean drag of the uncontrolled flow,
 // measured from the stored uncontrolled run's force file (baselineDrag), never typed in.

@@ -1,5 +1,6 @@
 #include "drl/FlowControlEnvironment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dfdrl {
@@ -12,6 +13,9 @@ EnvironmentSettings EnvironmentSettings::read(const Dictionary& d) {
     s.liftWeight = d.getInRangeOr("liftWeight", s.liftWeight, 0.0, 1e300);
     s.baselineWindow = d.getInRangeOr("baselineWindow", s.baselineWindow, 1e-300, 1e300);
     s.baselineWindowLocation = d.location("baselineWindow");
+    if (d.has("rewardWindow"))
+        s.rewardWindow = d.getInRange("rewardWindow", 1e-300, 1e300);
+    s.rewardWindowLocation = d.location("rewardWindow");
     return s;
 }
 
@@ -48,6 +52,9 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
                                                const ActuationSettings& actuation)
     : settings_(settings), actuation_(actuation), case_(caseDir, environmentOptions(caseDir, settings)),
       actuators_(case_.flow(), actuation_), stepsPerAction_(actuation_.stepsPerAction(case_.time().deltaT())),
+      rewardSamples_(settings_.rewardWindow ? wholeTimeSteps(*settings_.rewardWindow, case_.time().deltaT(),
+                                                             "rewardWindow", settings_.rewardWindowLocation)
+                                            : stepsPerAction_),
       sensors_(case_.mesh(), SensorLayout::readFile(case_.caseDir().constant("sensorProperties"))) {
     if (!case_.forceSettings())
         throw InputError(fmt::format("{}: the environment needs a forceCoeffs function (its reward is the drag)",
@@ -68,6 +75,33 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
                                      windowStart, initial_.time, history.time().front(), history.describeSources(),
                                      initial_.time - history.time().front()));
     reward_.baselineCd = dfdrl::baselineDrag(history, windowStart, initial_.time);
+    if (rewardSamples_ > stepsPerAction_)
+        keepStoredSamples(history);
+}
+
+void FlowControlEnvironment::keepStoredSamples(const ForceHistory& history) {
+    const std::vector<double>& t = history.time();
+    const double dt = case_.time().deltaT();
+    // the samples up to the stored state's time (a history may go on past an initialTime)
+    const auto end = std::upper_bound(t.begin(), t.end(), initial_.time + 1e-6 * dt);
+    const auto n = static_cast<std::ptrdiff_t>(rewardSamples_);
+    if (end - t.begin() < n)
+        throw InputError(settings_.rewardWindowLocation,
+                         fmt::format("rewardWindow {:g} averages the last {} samples, and {} has only {} up to the "
+                                     "stored state at t = {:g}",
+                                     *settings_.rewardWindow, rewardSamples_, history.describeSources(),
+                                     end - t.begin(), initial_.time));
+    const std::size_t first = static_cast<std::size_t>(end - t.begin() - n);
+    for (std::size_t i = first + 1; i < first + rewardSamples_; ++i)
+        if (std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt)
+            throw InputError(settings_.rewardWindowLocation,
+                             fmt::format("rewardWindow {:g} reaches back into the stored run's forces, which {} "
+                                         "holds at t = {:g} and {:g}, not once per time step of {:g}",
+                                         *settings_.rewardWindow, history.describeSources(), t[i - 1], t[i], dt));
+    const std::vector<double>& cd = history.column("Cd");
+    const std::vector<double>& cl = history.column("Cl");
+    storedCd_.assign(cd.begin() + static_cast<std::ptrdiff_t>(first), cd.begin() + (end - t.begin()));
+    storedCl_.assign(cl.begin() + static_cast<std::ptrdiff_t>(first), cl.begin() + (end - t.begin()));
 }
 
 Eigen::VectorXd FlowControlEnvironment::actionScale() const {
@@ -87,6 +121,8 @@ Eigen::VectorXd FlowControlEnvironment::resetEpisode(std::optional<std::uint64_t
     actuators_.reset(initialAmplitudes_);
     case_.flow().restoreState(initial_);
     actions_ = 0;
+    windowCd_ = storedCd_;
+    windowCl_ = storedCl_;
     return observe();
 }
 
@@ -104,7 +140,7 @@ rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& actio
     ++actions_;
     rl::StepResult r;
     r.observation = observe();
-    r.reward = dragReward(reward_, cd_, cl_);
+    r.reward = rewardOverWindow();
     r.truncated = actions_ >= settings_.actionsPerEpisode;
     const double n = static_cast<double>(cd_.size());
     double cd = 0, cl = 0, cl2 = 0, clAbs = 0;
@@ -119,13 +155,28 @@ rl::StepResult FlowControlEnvironment::stepPhysical(const Eigen::VectorXd& actio
     return r;
 }
 
+double FlowControlEnvironment::rewardOverWindow() {
+    if (rewardSamples_ == stepsPerAction_) // the paper's: this action's own samples
+        return dragReward(reward_, cd_, cl_);
+    windowCd_.insert(windowCd_.end(), cd_.begin(), cd_.end());
+    windowCl_.insert(windowCl_.end(), cl_.begin(), cl_.end());
+    const auto old = static_cast<std::ptrdiff_t>(windowCd_.size()) - rewardSamples_;
+    if (old > 0) {
+        windowCd_.erase(windowCd_.begin(), windowCd_.begin() + old);
+        windowCl_.erase(windowCl_.begin(), windowCl_.begin() + old);
+    }
+    return dragReward(reward_, windowCd_, windowCl_);
+}
+
 std::vector<std::string> FlowControlEnvironment::describe() const {
     std::vector<std::string> lines{
         fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
                     settings_.actionsPerEpisode, stepsPerAction_),
-        fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|",
+        fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|, <> over "
+                    "the last {} steps{}",
                     reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time,
-                    reward_.liftWeight),
+                    reward_.liftWeight, rewardSamples_,
+                    rewardSamples_ == stepsPerAction_ ? " (the action's)" : fmt::format(" ({:g})", *settings_.rewardWindow)),
         fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings())};
     for (const std::string& line : actuators_.describe())
         lines.push_back(line);

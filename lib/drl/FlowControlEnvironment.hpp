@@ -6,7 +6,8 @@
 //   Eigen::VectorXd s = env.reset();               // the stored developed flow, bit for bit
 //   rl::StepResult r = env.step(a);                // a in [−1, 1]^n: actuator k at a_k · maxAmplitude_k
 //   // r.observation: the sensor readings at the end of the action period
-//   // r.reward: C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T| over that period (control/Reward.hpp)
+//   // r.reward: C_D,baseline − ⟨C_D⟩_T − w |⟨C_L⟩_T| over the last T: the action period, or
+//   //           rewardWindow (control/Reward.hpp)
 //   // r.info: Cd, Cl, ClSquared, ClAbs (means over the period's time steps), time, and per
 //   //         actuator its amplitude and report at the end (Actuators::addInfo: `amplitude`
 //   //         and `Qstar`, jet1's, for the paper's jets alone; `amplitude_<name>`, `Qstar_<name>`,
@@ -22,6 +23,10 @@
 //     initialTime: 20          # the stored developed state to reset to (default: latest time)
 //     actionsPerEpisode: 100
 //     liftWeight: 0.1          # w of the reward
+//     rewardWindow: 0.025      # T of the reward's means ⟨·⟩_T: the last T of simulated time, a whole
+//                              # number of steps (default: actionInterval, the paper's).  A T longer
+//                              # than an action reaches back into the previous actions, and at an
+//                              # episode's start into the stored run's forces before initialTime.
 //     baselineWindow: 2        # C_D,baseline: mean C_D of the stored run over whole lift
 //                              # periods in [initialTime − window, initialTime]
 //
@@ -45,6 +50,8 @@ struct EnvironmentSettings {
     double liftWeight = 0.1;
     double baselineWindow = 2.0;
     SourceLocation baselineWindowLocation; // for the error when the stored run is shorter
+    std::optional<double> rewardWindow;    // none: the action interval
+    SourceLocation rewardWindowLocation;
 
     static EnvironmentSettings read(const Dictionary& d);
 };
@@ -69,6 +76,8 @@ public:
     const ActuationSettings& actuation() const { return actuation_; }
     const Actuators& actuators() const { return actuators_; }
     int stepsPerAction() const { return stepsPerAction_; }
+    /// The time steps whose forces the reward averages (rewardWindow / Δt).
+    int rewardSamples() const { return rewardSamples_; }
     double baselineDrag() const { return reward_.baselineCd; }
     double initialTime() const { return initial_.time; }
     const SensorArray& sensors() const { return sensors_; }
@@ -84,12 +93,18 @@ private:
     rl::StepResult stepPhysical(const Eigen::VectorXd& action) override;
     ForceCoefficients forces() const;
     Eigen::VectorXd observe() const;
+    /// The last rewardSamples_ samples of C_D and C_L of the stored run up to initialTime, InputError
+    /// naming the force file when it has fewer or they are not one per time step.
+    void keepStoredSamples(const ForceHistory& history);
+    /// Appends this action's samples to the reward's window, drops those older than it, and rewards it.
+    double rewardOverWindow();
 
     EnvironmentSettings settings_;
     ActuationSettings actuation_;
     FlowCase case_;
     Actuators actuators_;
     int stepsPerAction_;
+    int rewardSamples_;
     SensorArray sensors_;
     ForceCoeffsSettings forceSettings_;
     std::vector<Label> forcePatches_;
@@ -98,6 +113,8 @@ private:
     Eigen::VectorXd initialAmplitudes_;
     int actions_ = 0;
     std::vector<double> cd_, cl_; // the current action period's samples
+    std::vector<double> storedCd_, storedCl_; // the reward window's start at a reset: the stored run's
+    std::vector<double> windowCd_, windowCl_; // the reward's window, oldest first
 };
 
 } // namespace dfdrl

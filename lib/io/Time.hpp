@@ -90,4 +90,8 @@ private:
     SourceLocation deltaTLocation_, timePrecisionLocation_; // for the checks, made after reading
 };
 
+/// interval / Δt, when that is a whole number of at least 1 (to 1e-6); InputError at `where`, naming the
+/// interval `name`, otherwise.
+int wholeTimeSteps(double interval, double deltaT, const std::string& name, const SourceLocation& where);
+
 } // namespace dfdrl

@@ -179,3 +179,69 @@ TEST(FlowControlEnvironment, BaselineWindowBeforeTheStoredRunsStartIsRefused) {
         << m;
     EXPECT_NE(m.find("baselineWindow can be at most 4"), std::string::npos) << m;
 }
+
+namespace {
+
+/// A copy of the developed case with `environment.rewardWindow: window`.
+fs::path caseWithRewardWindow(const std::string& name, const std::string& window) {
+    const fs::path dir = copyOfDevelopedCase(name);
+    substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 3");
+    substituteInFile(dir / "constant/controlProperties", "liftWeight: 0.1",
+                     "rewardWindow: " + window + "\n  liftWeight: 0.1");
+    return dir;
+}
+
+double expectedReward(double baseline, double cd, double cl) { return baseline - cd - 0.1 * std::abs(cl); }
+
+} // namespace
+
+TEST(FlowControlEnvironment, RewardWindowOfTwoActionsReachesBackIntoTheStoredRun) {
+    FlowControlEnvironment paper(plantCase());
+    FlowControlEnvironment twoActions(caseWithRewardWindow("rewardWindow", "0.05"));
+    EXPECT_EQ(paper.rewardSamples(), 50);
+    EXPECT_EQ(twoActions.rewardSamples(), 100);
+    const Trajectory a = episode(paper, someActions);
+    const Trajectory b = episode(twoActions, someActions);
+    // The flow does not know the reward; the reward of an action averages it with the one before,
+    // and the first action's with the stored run's last 50 steps before t = 4.
+    EXPECT_EQ(a.cd, b.cd);
+    EXPECT_EQ(a.cl, b.cl);
+    const ForceHistory before = ForceHistory::readFunctionObject(plantCase()).window(3.975 + 1e-9, 4.0 + 1e-9);
+    ASSERT_EQ(before.size(), 50u);
+    double cd0 = 0, cl0 = 0;
+    for (std::size_t i = 0; i < before.size(); ++i) {
+        cd0 += before.column("Cd")[i] / 50.0;
+        cl0 += before.column("Cl")[i] / 50.0;
+    }
+    const double base = twoActions.baselineDrag();
+    EXPECT_NEAR(b.rewards[0], expectedReward(base, 0.5 * (cd0 + b.cd[0]), 0.5 * (cl0 + b.cl[0])), 1e-12);
+    for (std::size_t k = 1; k < 3; ++k)
+        EXPECT_NEAR(b.rewards[k], expectedReward(base, 0.5 * (b.cd[k - 1] + b.cd[k]), 0.5 * (b.cl[k - 1] + b.cl[k])),
+                    1e-12)
+            << "action " << k;
+    EXPECT_NE(a.rewards, b.rewards);
+    // A reset starts the window again from the stored run.
+    expectIdentical(b, episode(twoActions, someActions));
+}
+
+TEST(FlowControlEnvironment, RewardWindowOfAnActionIsThePapersReward) {
+    FlowControlEnvironment paper(plantCase());
+    FlowControlEnvironment same(caseWithRewardWindow("rewardWindowOne", "0.025"));
+    expectIdentical(episode(paper, someActions), episode(same, someActions));
+}
+
+TEST(FlowControlEnvironment, BadRewardWindowsNameFileLineAndKey) {
+    const fs::path odd = caseWithRewardWindow("oddRewardWindow", "0.0251");
+    std::string m = errorOf([&] { FlowControlEnvironment env(odd); });
+    EXPECT_NE(m.find("controlProperties:22:environment.rewardWindow: rewardWindow 0.0251 is not a whole number of "
+                     "time steps of 0.0005"),
+              std::string::npos)
+        << m;
+    // the stored run holds 8 000 steps' forces before t = 4
+    const fs::path longer = caseWithRewardWindow("longRewardWindow", "5");
+    m = errorOf([&] { FlowControlEnvironment env(longer); });
+    EXPECT_NE(m.find("controlProperties:22:environment.rewardWindow: rewardWindow 5 averages the last 10000 samples"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("coefficient.dat"), std::string::npos) << m;
+}
