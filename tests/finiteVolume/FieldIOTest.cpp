@@ -30,7 +30,9 @@ std::string errorReadingU(const std::string& text, const std::string& from, cons
     BoxMeshSettings s;
     s.nx = s.ny = 2;
     const PolyMesh mesh = buildBoxMesh(s);
-    const std::filesystem::path file = std::filesystem::path(DFDRL_BINARY_DIR) / "tests" / "fieldIO_U";
+    // a folder per test: ctest runs them side by side
+    const std::filesystem::path file = std::filesystem::path(DFDRL_BINARY_DIR) / "tests" /
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name() / "fieldIO_U";
     std::filesystem::create_directories(file.parent_path());
     std::string edited = text;
     const auto at = edited.find(from);
