@@ -883,31 +883,26 @@ Dimensions Dict::dimensions(std::string_view key) const {
     return d;
 }
 
-std::vector<Scalar> Dict::scalarList(std::string_view key) const {
+template <class T, class Read>
+std::vector<T> Dict::typedList(std::string_view key, std::string_view type, Read read) const {
     TokenReader r = valueReader(key);
-    if (r.peek().isWord("List<scalar>"))
+    if (r.peek().isWord(type))
         r.next();
-    std::vector<Scalar> v = r.readScalarList();
+    std::vector<T> v = read(r);
     r.expectEnd();
     return v;
+}
+
+std::vector<Scalar> Dict::scalarList(std::string_view key) const {
+    return typedList<Scalar>(key, "List<scalar>", [](TokenReader& r) { return r.readScalarList(); });
 }
 
 std::vector<Label> Dict::labelList(std::string_view key) const {
-    TokenReader r = valueReader(key);
-    if (r.peek().isWord("List<label>"))
-        r.next();
-    std::vector<Label> v = r.readLabelList();
-    r.expectEnd();
-    return v;
+    return typedList<Label>(key, "List<label>", [](TokenReader& r) { return r.readLabelList(); });
 }
 
 std::vector<Vector> Dict::vectorList(std::string_view key) const {
-    TokenReader r = valueReader(key);
-    if (r.peek().isWord("List<vector>"))
-        r.next();
-    std::vector<Vector> v = r.readVectorList();
-    r.expectEnd();
-    return v;
+    return typedList<Vector>(key, "List<vector>", [](TokenReader& r) { return r.readVectorList(); });
 }
 
 std::vector<std::string> Dict::wordList(std::string_view key) const {

@@ -204,6 +204,8 @@ private:
     const detail::Entry* findEntry(std::string_view key) const; // records the query, marks nothing read
     const detail::Entry& requireEntry(std::string_view key) const;
     TokenReader valueReader(std::string_view key) const; // requires a value entry; marks it read
+    /// The list under `key`, after an optional `List<type>` word, read by read(TokenReader&).
+    template <class T, class Read> std::vector<T> typedList(std::string_view key, std::string_view type, Read read) const;
     std::string fullKey(std::string_view key) const;
     // For Writer: access without marking entries read.
     Dict peekSubDict(std::string_view key) const;

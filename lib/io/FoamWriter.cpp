@@ -39,20 +39,20 @@ std::string Writer::formatScalar(Scalar x) const {
     return precision_ == 0 ? fmt::format("{}", x) : fmt::format("{:.{}g}", x, precision_);
 }
 
-void Writer::appendScalar(Scalar x) {
+void Writer::append(Scalar x) {
     if (precision_ == 0)
         fmt::format_to(std::back_inserter(out_), "{}", x);
     else
         fmt::format_to(std::back_inserter(out_), "{:.{}g}", x, precision_);
 }
 
-void Writer::appendVector(const Vector& v) {
+void Writer::append(const Vector& v) {
     out_ += '(';
-    appendScalar(v.x());
+    append(v.x());
     out_ += ' ';
-    appendScalar(v.y());
+    append(v.y());
     out_ += ' ';
-    appendScalar(v.z());
+    append(v.z());
     out_ += ')';
 }
 
@@ -121,7 +121,7 @@ void Writer::text(std::string_view key, std::string_view value) {
 
 void Writer::scalar(std::string_view key, Scalar value) {
     keyword(key);
-    appendScalar(value);
+    append(value);
     out_ += ";\n";
 }
 
@@ -131,7 +131,7 @@ void Writer::label(std::string_view key, Label value) {
 
 void Writer::vector(std::string_view key, const Vector& value) {
     keyword(key);
-    appendVector(value);
+    append(value);
     out_ += ";\n";
 }
 
@@ -164,57 +164,44 @@ void Writer::wordList(std::string_view key, std::span<const std::string> words) 
 void Writer::uniformField(std::string_view key, Scalar value) {
     keyword(key);
     out_ += "uniform ";
-    appendScalar(value);
+    append(value);
     out_ += ";\n";
 }
 
 void Writer::uniformField(std::string_view key, const Vector& value) {
     keyword(key);
     out_ += "uniform ";
-    appendVector(value);
+    append(value);
     out_ += ";\n";
 }
 
-void Writer::nonuniformField(std::string_view key, std::span<const Scalar> values) {
+template <class T> void Writer::nonuniformList(std::string_view key, std::string_view type, std::span<const T> values) {
     keyword(key);
-    out_ += "nonuniform List<scalar> ";
+    fmt::format_to(std::back_inserter(out_), "nonuniform List<{}> ", type);
     if (values.size() <= inlineListMax) {
         fmt::format_to(std::back_inserter(out_), "{}(", values.size());
         for (std::size_t i = 0; i < values.size(); ++i) {
             if (i > 0)
                 out_ += ' ';
-            appendScalar(values[i]);
+            append(values[i]);
         }
         out_ += ");\n";
         return;
     }
     fmt::format_to(std::back_inserter(out_), "\n{}\n(\n", values.size());
-    for (const Scalar v : values) {
-        appendScalar(v);
+    for (const T& v : values) {
+        append(v);
         out_ += '\n';
     }
     out_ += ")\n;\n";
 }
 
+void Writer::nonuniformField(std::string_view key, std::span<const Scalar> values) {
+    nonuniformList(key, "scalar", values);
+}
+
 void Writer::nonuniformField(std::string_view key, std::span<const Vector> values) {
-    keyword(key);
-    out_ += "nonuniform List<vector> ";
-    if (values.size() <= inlineListMax) {
-        fmt::format_to(std::back_inserter(out_), "{}(", values.size());
-        for (std::size_t i = 0; i < values.size(); ++i) {
-            if (i > 0)
-                out_ += ' ';
-            appendVector(values[i]);
-        }
-        out_ += ");\n";
-        return;
-    }
-    fmt::format_to(std::back_inserter(out_), "\n{}\n(\n", values.size());
-    for (const Vector& v : values) {
-        appendVector(v);
-        out_ += '\n';
-    }
-    out_ += ")\n;\n";
+    nonuniformList(key, "vector", values);
 }
 
 void Writer::field(std::string_view key, std::span<const Scalar> values) {
@@ -304,7 +291,7 @@ void Writer::list(std::span<const Label> values) {
 void Writer::list(std::span<const Scalar> values) {
     fmt::format_to(std::back_inserter(out_), "\n{}\n(\n", values.size());
     for (const Scalar v : values) {
-        appendScalar(v);
+        append(v);
         out_ += '\n';
     }
     out_ += ")\n";
@@ -313,7 +300,7 @@ void Writer::list(std::span<const Scalar> values) {
 void Writer::list(std::span<const Vector> values) {
     fmt::format_to(std::back_inserter(out_), "\n{}\n(\n", values.size());
     for (const Vector& v : values) {
-        appendVector(v);
+        append(v);
         out_ += '\n';
     }
     out_ += ")\n";

@@ -77,8 +77,10 @@ public:
 private:
     void indent();
     void keyword(std::string_view key);
-    void appendScalar(Scalar x);
-    void appendVector(const Vector& v);
+    void append(Scalar x);
+    void append(const Vector& v);
+    /// `key nonuniform List<type> N ( ... );`, inline up to inlineListMax entries, else one per line.
+    template <class T> void nonuniformList(std::string_view key, std::string_view type, std::span<const T> values);
 
     int precision_;
     int level_ = 0;
