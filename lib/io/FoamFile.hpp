@@ -50,10 +50,10 @@ using Dimensions = std::array<Scalar, 7>;
 struct Header {
     std::string version = "2.0";
     std::string format = "ascii";
-    std::string className; // `class`: dictionary, volScalarField, vectorField, faceList, polyBoundaryMesh
-    std::string location;  // e.g. "constant/polyMesh" or "0"
-    std::string object;    // the file's name
-    std::string note;      // polyMesh owner/neighbour: "nPoints:.. nCells:.. nFaces:.. nInternalFaces:.."
+    std::string className{}; // `class`: dictionary, volScalarField, vectorField, faceList, polyBoundaryMesh
+    std::string location{};  // e.g. "constant/polyMesh" or "0"
+    std::string object{};    // the file's name
+    std::string note{};      // polyMesh owner/neighbour: "nPoints:.. nCells:.. nFaces:.. nInternalFaces:.."
     int line = 0;          // line of the `FoamFile` keyword
 };
 

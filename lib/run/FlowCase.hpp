@@ -18,12 +18,12 @@ namespace dfdrl {
 
 /// How a FlowCase is opened when not as controlDict says (the RL environment's way).
 struct FlowCaseOptions {
-    std::optional<double> startTime;   // instead of controlDict's startFrom/startTime
+    std::optional<double> startTime{}; // instead of controlDict's startFrom/startTime
     bool functionObjects = true;       // false: none run and none writes (controlDict's forceCoeffs
                                        // settings are still read, for forceSettings())
     bool requireOwnPlant = false;      // the start folder must hold a state of this case's ν and
                                        // inlet (run/PlantRecord.hpp): an InputError otherwise
-    std::optional<std::filesystem::path> plantReference; // whose U defines the inlet (default: the
+    std::optional<std::filesystem::path> plantReference{}; // whose U defines the inlet (default: the
                                        // case's earliest time folder; dfEval: the training case's)
 };
 
