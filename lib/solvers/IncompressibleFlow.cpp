@@ -9,6 +9,16 @@
 
 namespace dfdrl {
 
+namespace {
+/// body(bc, i, f) for face f, the i-th, of every patch that has a condition in `field`.
+template <class Body> void forEachConditionFace(const VolField& field, Body&& body) {
+    for (Label pi = 0; pi < static_cast<Label>(field.mesh().patches().size()); ++pi)
+        if (const BoundaryCondition* bc = field.condition(pi))
+            for (Label i = 0; i < bc->patch().size; ++i)
+                body(*bc, i, bc->patch().start + i);
+}
+} // namespace
+
 double IncompressibleFlow::nonOrthFlux(Label f, const CellGradients& grad, int component) const {
     // k_f · (∇φ)_f with the face gradient interpolated linearly from the cells
     const Label P = mesh_.owner()[f], N = mesh_.neighbour()[f];
@@ -372,26 +382,20 @@ void IncompressibleFlow::explicitFaceTerms() {
     }
     // Boundary faces: convection with the face value; only the prescribed part (w) carries a
     // diffusive flux, with its own non-orthogonal correction  w [a_b (u_ref − u_P) + k_b·∇u_P].
-    for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi) {
-        const BoundaryCondition* bc = U_.condition(pi);
-        if (!bc)
-            continue;
-        const Patch& patch = bc->patch();
-        for (Label i = 0; i < patch.size; ++i) {
-            const Label f = patch.start + i, P = own[f];
-            for (int c : components_) {
-                conv_(P, c) += phi_[f] * Ub(f - nI, c);
-                const double wc = bc->valueFraction()(i, c);
-                if (wc == 0.0)
-                    continue;
-                rhsU_(P, c) += gammaCompact * a[f] * wc * (bc->refValue()(i, c) - U(P, c));
-                if (nonOrth) {
-                    const Eigen::Map<const Vector> g(gradU_.data() + P * gradU_.cols() + 3 * c);
-                    conv_(P, c) -= gammaNonOrth * wc * k[f].dot(g);
-                }
+    forEachConditionFace(U_, [&](const BoundaryCondition& bc, Label i, Label f) {
+        const Label P = own[f];
+        for (int c : components_) {
+            conv_(P, c) += phi_[f] * Ub(f - nI, c);
+            const double wc = bc.valueFraction()(i, c);
+            if (wc == 0.0)
+                continue;
+            rhsU_(P, c) += gammaCompact * a[f] * wc * (bc.refValue()(i, c) - U(P, c));
+            if (nonOrth) {
+                const Eigen::Map<const Vector> g(gradU_.data() + P * gradU_.cols() + 3 * c);
+                conv_(P, c) -= gammaNonOrth * wc * k[f].dot(g);
             }
         }
-    }
+    });
 }
 
 template <ConvectionKind K>
@@ -490,17 +494,10 @@ void IncompressibleFlow::predictVelocity() {
     U_.updateBoundary(time_.nextValue());
     const auto& own = mesh_.owner();
     const auto& a = geo_.deltaCoeffs();
-    for (Label pi = 0; pi < static_cast<Label>(mesh_.patches().size()); ++pi) {
-        const BoundaryCondition* bc = U_.condition(pi);
-        if (!bc)
-            continue;
-        const Patch& patch = bc->patch();
-        for (Label i = 0; i < patch.size; ++i) {
-            const Label f = patch.start + i;
-            for (int c : components_)
-                rhsU_(own[f], c) += 0.5 * nu * a[f] * bc->valueFraction()(i, c) * bc->refValue()(i, c);
-        }
-    }
+    forEachConditionFace(U_, [&](const BoundaryCondition& bc, Label i, Label f) {
+        for (int c : components_)
+            rhsU_(own[f], c) += 0.5 * nu * a[f] * bc.valueFraction()(i, c) * bc.refValue()(i, c);
+    });
 
     ScopedTimer t(timers_["momentum solve"]);
     for (std::size_t g = 0; g < componentGroups_.size(); ++g) {
