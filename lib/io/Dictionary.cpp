@@ -400,10 +400,14 @@ void Dictionary::ignore(const std::string& key) const {
     if (!has(key))
         return;
     markRead(key);
-    std::vector<std::pair<std::string, YAML::Mark>> unread;
-    collectUnread(node_[key], fullKey(key), unread);
-    for (const auto& [k, m] : unread)
-        state_->read.insert(k);
+    // collectUnread stops at the first unread level, so mark level by level until none is left
+    for (std::vector<std::pair<std::string, YAML::Mark>> unread;; unread.clear()) {
+        collectUnread(node_[key], fullKey(key), unread);
+        if (unread.empty())
+            break;
+        for (const auto& [k, m] : unread)
+            state_->read.insert(k);
+    }
 }
 
 void Dictionary::collectUnread(const YAML::Node& n, const std::string& prefix,

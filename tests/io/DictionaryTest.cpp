@@ -109,6 +109,13 @@ TEST(Dictionary, ListAsKeyNamesFileAndLine) {
     EXPECT_THROW(Dictionary::fromString("? {x: 1}\n: 3\n", "key.yaml"), InputError);
 }
 
+TEST(Dictionary, IgnoringAKeyMarksEverythingUnderIt) {
+    const Dictionary d = Dictionary::fromString("kept: 1\nskipped:\n  a: {b: {c: 1}}\n  d: [{e: 2}]\n", "ignore.yaml");
+    EXPECT_EQ(d.get<int>("kept"), 1);
+    d.ignore("skipped");
+    EXPECT_NO_THROW(d.checkAllRead());
+}
+
 TEST(Dictionary, NestingDepthIsBounded) {
     const std::string deep = "a: " + std::string(10000, '[') + std::string(10000, ']') + "\n";
     const std::string m = errorOf([&] { Dictionary::fromString(deep, "deep.yaml"); });
