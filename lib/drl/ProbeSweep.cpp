@@ -26,6 +26,7 @@
 #include "io/OutputFolder.hpp"
 #include "postProcessing/ForceSummary.hpp"
 #include "postProcessing/SensorLayout.hpp"
+#include "rl/AgentProperties.hpp"
 
 namespace dfdrl {
 
@@ -138,10 +139,29 @@ EvaluationFigures evaluationFigures(const fs::path& results) {
 
 fs::path resultsOf(const fs::path& caseDir, const SweepEntry& entry) { return caseDir / "sweep" / entry.name / "results"; }
 
-/// The agentProperties of an entry's sub-case: the parent's with the entry's state, seed and the sweep's
-/// environments and episodes.
+/// `overlay`'s keys laid over `base`: maps merged key by key, any other value replaced.
+void layOver(YAML::Node base, const YAML::Node& overlay) {
+    for (const auto& kv : overlay) {
+        const std::string key = kv.first.as<std::string>();
+        if (kv.second.IsMap() && base[key] && base[key].IsMap())
+            layOver(base[key], kv.second);
+        else
+            base[key] = YAML::Clone(kv.second);
+    }
+}
+
+std::string emitBlock(const YAML::Node& node) {
+    YAML::Emitter out;
+    out << node;
+    return out.c_str();
+}
+
+/// The agentProperties of an entry's sub-case: the parent's with the sweep's `agent:` laid over it, then the
+/// entry's state, seed and the sweep's environments and episodes.
 std::string agentPropertiesOf(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan) {
     YAML::Node agent = YAML::LoadFile((parent / "constant/agentProperties").string());
+    if (!plan.agentOverlay.empty())
+        layOver(agent, YAML::Load(plan.agentOverlay));
     agent["state"]["type"] = entry.state;
     if (entry.state == "vanilla") { // keys the vanilla state does not take
         agent["state"].remove("history");
@@ -151,9 +171,7 @@ std::string agentPropertiesOf(const fs::path& parent, const SweepEntry& entry, c
     agent["training"]["environments"] = plan.environments;
     if (plan.episodes > 0)
         agent["training"]["episodes"] = plan.episodes;
-    YAML::Emitter out;
-    out << agent;
-    return std::string("# written by probeSweep\n") + out.c_str() + "\n";
+    return "# written by probeSweep\n" + emitBlock(agent) + "\n";
 }
 
 std::string sensorPropertiesOf(const SweepEntry& entry) { return "# written by probeSweep\n" + entry.sensorYaml + "\n"; }
@@ -311,6 +329,45 @@ fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const S
 }
 
 
+/// probeSweepDict's `agent:` (YAML; "" without one), checked: it may not set what the sweep sets per entry,
+/// and the parent's agentProperties with it laid over must be one dfTrain accepts.
+std::string readAgentOverlay(const Dictionary& sweep, const Dictionary& parentAgent) {
+    const auto overlay = sweep.optionalSubDict("agent");
+    if (!overlay)
+        return "";
+    sweep.ignore("agent");
+    struct SweepKey {
+        const char *block, *key, *instead;
+    };
+    for (const SweepKey& k : {SweepKey{"state", "type", "states"},
+                              SweepKey{"training", "seed", "repeats (seeds from agentProperties' training.seed)"},
+                              SweepKey{"training", "environments", "environments"},
+                              SweepKey{"training", "episodes", "episodes"}})
+        if (const YAML::Node block = overlay->node()[k.block]; block && block.IsMap() && block[k.key])
+            throw InputError(overlay->location(), fmt::format("{}.{} is set per entry by the sweep: use its {}",
+                                                              k.block, k.key, k.instead));
+    YAML::Node merged = YAML::Clone(parentAgent.node());
+    layOver(merged, overlay->node());
+    const std::string label = "merged agentProperties";
+    try {
+        rl::AgentProperties::read(Dictionary::fromString(emitBlock(merged), label));
+    } catch (const InputError& e) {
+        // the key path names the place; a line of the merged text would point nowhere
+        std::string what = e.what();
+        if (what.starts_with(label + ":")) {
+            std::size_t at = label.size() + 1;
+            if (const std::size_t end = what.find_first_not_of("0123456789", at); end > at && what[end] == ':')
+                at = end + 1;
+            what.erase(0, at);
+        }
+        throw InputError(overlay->location(),
+                         fmt::format("the entries' agentProperties (the case's, with this laid over) would be "
+                                     "refused: {}",
+                                     what));
+    }
+    return emitBlock(overlay->node());
+}
+
 } // namespace
 
 SweepPlan SweepPlan::read(const fs::path& caseDir) {
@@ -323,6 +380,7 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
         agent.ignore(key);
 
     SweepPlan plan;
+    plan.agentOverlay = readAgentOverlay(d, agent);
     plan.parallel = d.getAtLeastOr<int>("parallel", plan.parallel, 1);
     plan.environments = d.getAtLeastOr<int>("environments", plan.environments, 1);
     plan.episodes = d.getOr<long>("episodes", 0);

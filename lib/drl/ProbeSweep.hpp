@@ -14,6 +14,8 @@
 //   environments: 1                # environments per training (threads each)
 //   episodes: 200                  # optional: overrides agentProperties training.episodes
 //   evaluationActions: 100         # dfEval -actions (default: the episode length)
+//   agent:                         # optional: agentProperties keys laid over the case's for every entry
+//     sac: {autoAlpha: true}
 //
 // Every entry becomes a sub-case <case>/sweep/<name>/ that shares the parent's mesh, stored
 // uncontrolled state and its force history (symbolic links, not copies) and has its own
@@ -60,6 +62,7 @@ struct SweepPlan {
     int environments = 1;
     long episodes = 0;          // 0: agentProperties'
     long evaluationActions = 0; // 0: the episode length
+    std::string agentOverlay;   // probeSweepDict's agent: (YAML), laid over agentProperties; "" without one
 
     /// Reads system/probeSweepDict of `caseDir` (and the base seed from its agentProperties);
     /// every layout is checked as sensorProperties would be, errors naming the sweep file's line.

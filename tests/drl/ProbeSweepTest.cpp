@@ -7,6 +7,7 @@
 
 #include "../control/PlantCase.hpp"
 #include "drl/ProbeSweep.hpp"
+#include "rl/AgentProperties.hpp"
 #include "postProcessing/ForceSummary.hpp"
 #include "core/Version.hpp"
 
@@ -231,5 +232,43 @@ TEST(ProbeSweep, ListValuedKeysOfAPatchProbeLayoutAreNotSwept) {
     EXPECT_EQ(plan.entries[0].parameter, "");
     EXPECT_NE(plan.entries[0].sensorYaml.find("names: [rear, front]"), std::string::npos) << plan.entries[0].sensorYaml;
     EXPECT_EQ(plan.entries[2].name, "L_III-theta160-DF-seed5");
+    fs::remove_all(dir);
+}
+
+TEST(ProbeSweep, AgentKeysOfTheSweepAreLaidOverEveryEntrysAgentProperties) {
+    // the lift study's shape: the case's agent with one setting changed for the whole sweep
+    const char* sweep = "layouts:\n  - {layout: L_III, theta: [150]}\nevaluationActions: 3\n"
+                        "agent:\n  sac: {autoAlpha: true, alpha: 0.05}\n";
+    const fs::path dir = sweepCase("agentOverlay", sweep);
+    RunResult r = probeSweep(dir);
+    ASSERT_EQ(r.status, 0) << r.output;
+    const fs::path sub = dir / "sweep/L_III-theta150-DF-seed5";
+    const dfdrl::rl::AgentProperties written = dfdrl::rl::AgentProperties::readFile(sub / "constant/agentProperties");
+    EXPECT_TRUE(written.sac.autoAlpha);
+    EXPECT_DOUBLE_EQ(written.sac.alpha, 0.05);
+    EXPECT_EQ(written.sac.batchSize, 4); // the case's other keys are kept
+    EXPECT_EQ(written.lifter.history, 3);
+    EXPECT_EQ(summaryRows(dir), 1u);
+
+    // The overlay is part of the settings an entry is checked against.
+    substituteInFile(dir / "system/probeSweepDict", "alpha: 0.05", "alpha: 0.1");
+    r = probeSweep(dir, "-collect");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("sac.alpha: 0.05 against 0.1"), std::string::npos) << r.output;
+
+    // A typo in it, and a key the sweep sets per entry, are refused with the line of agent:.
+    fs::path bad = sweepCase("agentTypo", "layouts:\n  - {layout: L_III, theta: [150]}\nagent:\n  sac: {autoAlfa: true}\n");
+    r = probeSweep(bad, "-list");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("probeSweepDict:3"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("autoAlfa"), std::string::npos) << r.output;
+    fs::remove_all(bad);
+    bad = sweepCase("agentEpisodes", "layouts:\n  - {layout: L_III, theta: [150]}\nagent:\n  training: {episodes: 5}\n");
+    r = probeSweep(bad, "-list");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.output.find("probeSweepDict:3"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("training.episodes is set per entry by the sweep: use its episodes"), std::string::npos)
+        << r.output;
+    fs::remove_all(bad);
     fs::remove_all(dir);
 }
