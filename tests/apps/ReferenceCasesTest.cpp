@@ -29,10 +29,11 @@ TEST(ReferenceCases, CommittedResultsHaveTheSettingsTheirCasesGiveNow) {
         if (committed == 0)
             continue;
         SCOPED_TRACE(c.filename().string());
-        // the tutorial the case is made from, as its Allrun names it to prepareRun.sh (Re100 without a name)
+        // the tutorial the case is made from, as its Allrun names it to runSweep.sh (Re100 without a name)
         std::smatch tutorial;
         const std::string allrun = readFile(c / "Allrun");
-        ASSERT_TRUE(std::regex_search(allrun, tutorial, std::regex(R"(prepareRun\.sh \.[ \t]*([A-Za-z0-9]*))")));
+        ASSERT_TRUE(std::regex_search(allrun, tutorial, std::regex(R"re(runSweep\.sh" "\$\(dirname "\$0"\)" ?(Re[0-9]+)?)re")))
+            << allrun;
         const fs::path copy = root / c.filename();
         fs::create_directories(copy);
         for (const char* part : {"overrides", "results"})
