@@ -10,8 +10,7 @@
 
 namespace dfdrl::test {
 
-template <class E = InputError>
-std::string errorOf(const std::function<void()>& f) {
+template <class E = InputError> std::string errorOf(const std::function<void()>& f) {
     try {
         f();
     } catch (const E& e) {

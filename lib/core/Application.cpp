@@ -38,11 +38,13 @@ double ApplicationArgs::positiveNumber(const std::string& name, double fallback)
 
 namespace {
 
-void printUsage(const std::string& name, const std::string& description, const std::vector<ApplicationOption>& options) {
+void printUsage(const std::string& name, const std::string& description,
+                const std::vector<ApplicationOption>& options) {
     std::printf("Usage: %s [OPTIONS]\n\n%s\n\nOptions:\n", name.c_str(), description.c_str());
     std::printf("  %-22s %s\n", "-case DIR", "case folder (default: the current folder)");
     for (const auto& o : options)
-        std::printf("  %-22s %s\n", (o.takesValue ? "-" + o.name + " VALUE" : "-" + o.name).c_str(), o.help.c_str());
+        std::printf("  %-22s %s\n", (o.takesValue ? "-" + o.name + " VALUE" : "-" + o.name).c_str(),
+                    o.help.c_str());
     std::printf("  %-22s %s\n", "-noBanner", "no banner before the output (for scripts that read it)");
     std::printf("  %-22s %s\n", "-help", "print this and exit");
 }
@@ -107,7 +109,8 @@ int runApplication(int argc, char** argv, const std::string& name, const std::st
         return 1;
     } catch (const std::bad_alloc&) {
         // the readers and allocations that can be large say what they were doing; this is the rest
-        std::fprintf(stderr, "\n%s: error: out of memory (the last lines above show the step)\n", name.c_str());
+        std::fprintf(stderr, "\n%s: error: out of memory (the last lines above show the step)\n",
+                     name.c_str());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "\n%s: unexpected error: %s\n", name.c_str(), e.what());

@@ -13,8 +13,8 @@
 namespace dfdrl {
 
 struct ApplicationOption {
-    std::string name;     // without the dash, e.g. "resume"
-    bool takesValue;      // -name VALUE, or a flag
+    std::string name; // without the dash, e.g. "resume"
+    bool takesValue;  // -name VALUE, or a flag
     std::string help;
 };
 

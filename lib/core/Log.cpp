@@ -18,8 +18,12 @@ double wallTime() {
 }
 
 namespace log {
-void setLevel(Level l) { currentLevel = l; }
-Level level() { return currentLevel; }
+void setLevel(Level l) {
+    currentLevel = l;
+}
+Level level() {
+    return currentLevel;
+}
 void writeLine(const std::string& line) {
     std::fputs(line.c_str(), stdout);
     std::fputc('\n', stdout);
@@ -32,7 +36,8 @@ void writeWarning(const std::string& line) {
 
 std::string formatDuration(double seconds) {
     const long s = std::lround(std::max(0.0, seconds));
-    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60) : fmt::format("{}m{:02d}s", s / 60, s % 60);
+    return s >= 3600 ? fmt::format("{}h{:02d}m", s / 3600, (s / 60) % 60)
+                     : fmt::format("{}m{:02d}s", s / 60, s % 60);
 }
 
 } // namespace dfdrl

@@ -12,8 +12,7 @@
 
 namespace dfdrl {
 
-template <class Base, class... Args>
-class Registry {
+template <class Base, class... Args> class Registry {
 public:
     using Factory = std::function<std::unique_ptr<Base>(Args...)>;
 

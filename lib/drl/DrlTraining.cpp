@@ -18,16 +18,17 @@ namespace dfdrl {
 namespace {
 
 const char* oneBasedMark = "# episodes : counted from 1";
-const std::string curveHeader = std::string(
-    "# DF-DRL training (dfTrain): one row per episode\n") + oneBasedMark + "\n" +
+const std::string curveHeader =
+    std::string("# DF-DRL training (dfTrain): one row per episode\n") + oneBasedMark + "\n" +
     "# dragReduction = 100 (1 - Cd / Cd_baseline); stdCl from the time steps of the episode\n"
     "# episode\tenvironment\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
 
-const std::string evaluationHeader = std::string(
-    "# DF-DRL training (dfTrain): deterministic evaluations (tanh of the mean action, frozen statistics, no\n"
-    "# learning) after every evaluationInterval episodes; means over the evaluation's episodes\n") +
-    oneBasedMark + "\n" +
-    "# episodes\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
+const std::string evaluationHeader =
+    std::string(
+        "# DF-DRL training (dfTrain): deterministic evaluations (tanh of the mean action, frozen statistics, "
+        "no\n"
+        "# learning) after every evaluationInterval episodes; means over the evaluation's episodes\n") +
+    oneBasedMark + "\n" + "# episodes\tenvSteps\treturn\tCd\tCl\tstdCl\tmeanAbsCl\tdragReduction\twallTime\n";
 
 std::string diagnosticsHeader(const rl::Agent& agent) {
     return fmt::format(
@@ -46,7 +47,6 @@ EpisodeForces episodeForces(const std::map<std::string, double>& means, double b
     return {cd, cl, std::sqrt(std::max(0.0, means.at("ClSquared") - cl * cl)), means.at("ClAbs"),
             100.0 * (1.0 - cd / baselineDrag)};
 }
-
 
 /// The episode count a training from `done` episodes ends with, going as DrlTraining::run and
 /// rl::train do: to each checkpoint in whole rounds of `environments`.
@@ -98,9 +98,10 @@ DrlTraining::DrlTraining(const std::filesystem::path& caseDir, bool resume, std:
       properties_(rl::AgentProperties::readFile(CaseDirectory(caseDir).constant("agentProperties"))) {
     // A fresh start would replace the checkpoint, the policy and the learning curve of that training.
     if (!resume && std::filesystem::exists(output_ / "checkpoint"))
-        throw InputError(fmt::format("'{}' holds a training: dfTrain -resume continues it; to train afresh, move or "
-                                     "remove '{}' first",
-                                     output_.string(), output_.string()));
+        throw InputError(
+            fmt::format("'{}' holds a training: dfTrain -resume continues it; to train afresh, move or "
+                        "remove '{}' first",
+                        output_.string(), output_.string()));
     if (updateThreads)
         properties_.sac.threads = updateThreads;
     const auto [envSettings, actuation] = readEnvironmentProperties(caseDir);
@@ -162,17 +163,17 @@ std::vector<std::string> DrlTraining::describe() const {
     lines.push_back(fmt::format("agent       : {} on the {} state ({}), {}", properties_.algorithm,
                                 properties_.stateType, lifter_->describe(), agent_->describe()));
     const rl::TrainingPlan& t = properties_.training;
-    lines.push_back(fmt::format("training    : {} episodes{} ({} done), {} environments side by side, seed {}, "
-                                "checkpoint every {}, {}",
-                                planned_,
-                                planned_ == t.episodes
-                                    ? ""
-                                    : fmt::format(" (episodes: {} rounded up to whole rounds of the environments)",
-                                                  t.episodes),
-                                agent_->counters().episodes, t.environments, t.seed, t.checkpointInterval,
-                                t.evaluationInterval > 0 ? fmt::format("{} deterministic episode(s) every {}",
-                                                                       t.evaluationEpisodes, t.evaluationInterval)
-                                                         : std::string("no evaluations")));
+    lines.push_back(fmt::format(
+        "training    : {} episodes{} ({} done), {} environments side by side, seed {}, "
+        "checkpoint every {}, {}",
+        planned_,
+        planned_ == t.episodes
+            ? ""
+            : fmt::format(" (episodes: {} rounded up to whole rounds of the environments)", t.episodes),
+        agent_->counters().episodes, t.environments, t.seed, t.checkpointInterval,
+        t.evaluationInterval > 0
+            ? fmt::format("{} deterministic episode(s) every {}", t.evaluationEpisodes, t.evaluationInterval)
+            : std::string("no evaluations")));
     lines.push_back(fmt::format("output      : {}", output_.string()));
     return lines;
 }
@@ -183,8 +184,8 @@ std::string DrlTraining::setupRecord() const {
         record += "sensor " + dfdrl::describe(sensor) + "\n";
     const ActuationSettings& actuation = environments_.front()->actuation();
     for (const ActuatorSettings& a : actuation.actuators)
-        record += fmt::format("actuator {} signal {} maxAmplitude {} smoothing {}\n", a.name, a.signal, a.maxAmplitude,
-                              a.smoothing);
+        record += fmt::format("actuator {} signal {} maxAmplitude {} smoothing {}\n", a.name, a.signal,
+                              a.maxAmplitude, a.smoothing);
     record += fmt::format("actionInterval {}\n", actuation.actionInterval);
     return record;
 }
@@ -209,9 +210,10 @@ void DrlTraining::checkSetupForResume() const {
     // sensors, and other environments draw other episodes: the run would not be the one resumed.
     const std::filesystem::path file = output_ / "checkpoint.setup";
     if (!std::filesystem::exists(file)) {
-        log::warning("{} is missing (a checkpoint of an older version?): the environments and sensors cannot be "
-                     "checked against the checkpoint's",
-                     file.string());
+        log::warning(
+            "{} is missing (a checkpoint of an older version?): the environments and sensors cannot be "
+            "checked against the checkpoint's",
+            file.string());
         return;
     }
     std::ifstream in(file);
@@ -220,9 +222,10 @@ void DrlTraining::checkSetupForResume() const {
     std::vector<std::string> now = linesOf(nowStream);
     if (std::none_of(was.begin(), was.end(), isActuationLine)) {
         // Records before the actuators list held no actuation: what they can check, they check.
-        log::warning("{} records no actuators (a checkpoint of an older version?): the actuators cannot be checked "
-                     "against the checkpoint's",
-                     file.string());
+        log::warning(
+            "{} records no actuators (a checkpoint of an older version?): the actuators cannot be checked "
+            "against the checkpoint's",
+            file.string());
         now.erase(std::remove_if(now.begin(), now.end(), isActuationLine), now.end());
     }
     for (std::size_t i = 0; i < std::max(was.size(), now.size()); ++i) {
@@ -234,12 +237,13 @@ void DrlTraining::checkSetupForResume() const {
         const auto [dictionary, what] =
             line.rfind("environments", 0) == 0
                 ? std::pair{cd.constant("agentProperties"), "changed training.environments"}
-                : isActuationLine(line) ? std::pair{cd.constant("controlProperties"), "changed the actuators"}
-                                        : std::pair{cd.constant("sensorProperties"), "changed the sensors"};
-        throw InputError(fmt::format("cannot resume: {} {} since the checkpoint was written ({}): it was '{}', it is "
-                                     "'{}'",
-                                     dictionary.string(), what, file.string(), more ? was[i] : "(nothing)",
-                                     moreNow ? now[i] : "(nothing)"));
+            : isActuationLine(line) ? std::pair{cd.constant("controlProperties"), "changed the actuators"}
+                                    : std::pair{cd.constant("sensorProperties"), "changed the sensors"};
+        throw InputError(
+            fmt::format("cannot resume: {} {} since the checkpoint was written ({}): it was '{}', it is "
+                        "'{}'",
+                        dictionary.string(), what, file.string(), more ? was[i] : "(nothing)",
+                        moreNow ? now[i] : "(nothing)"));
     }
 }
 
@@ -263,15 +267,15 @@ void DrlTraining::record(const rl::EpisodeSummary& e) {
     }
     const EpisodeForces f = episodeForces(e.infoMeans, environments_.front()->baselineDrag());
     const double wall = wallOffset_ + wallTime() - wallStart_;
-    curve_ << fmt::format("{}\t{}\t{}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.6g}\t{:.1f}\n", e.episode + 1,
-                          e.environment, e.envSteps, e.episodeReturn, f.cd, f.cl, f.stdCl, f.absCl, f.dragReduction,
-                          wall);
+    curve_ << fmt::format("{}\t{}\t{}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.8g}\t{:.6g}\t{:.1f}\n",
+                          e.episode + 1, e.environment, e.envSteps, e.episodeReturn, f.cd, f.cl, f.stdCl,
+                          f.absCl, f.dragReduction, wall);
     curve_.flush();
     if (!curve_)
         throw IOError(systemError(output_ / "learningCurve.dat", "write failed"));
     if (e.updates > 0) {
-        diagnostics_ << fmt::format("{}\t{}\t{}\t{}\t{:.8g}\n", e.episode + 1, e.environment, e.envSteps, e.updates,
-                                    fmt::join(e.updateMeans, "\t"));
+        diagnostics_ << fmt::format("{}\t{}\t{}\t{}\t{:.8g}\n", e.episode + 1, e.environment, e.envSteps,
+                                    e.updates, fmt::join(e.updateMeans, "\t"));
         diagnostics_.flush();
         if (!diagnostics_)
             throw IOError(systemError(output_ / "diagnostics.dat", "write failed"));
@@ -280,16 +284,18 @@ void DrlTraining::record(const rl::EpisodeSummary& e) {
     const long n = properties_.training.environments, done = e.episode + 1, total = planned_;
     const long roundsDone = (e.episode - firstEpisode_) / n + 1;
     const double perEpisode = (wallTime() - wallStart_) / static_cast<double>(roundsDone * n);
-    log::info("episode {:>4}/{} env {}  return {:+8.3f}  Cd {:.4f} (drag {:+.1f} %)  std Cl {:.3f}  |Cl| {:.3f}  "
-              "{:.1f} s/episode  ETA {}",
-              done, total, e.environment, e.episodeReturn, f.cd, -f.dragReduction, f.stdCl, f.absCl, perEpisode,
-              formatDuration(perEpisode * static_cast<double>(total - done)));
+    log::info(
+        "episode {:>4}/{} env {}  return {:+8.3f}  Cd {:.4f} (drag {:+.1f} %)  std Cl {:.3f}  |Cl| {:.3f}  "
+        "{:.1f} s/episode  ETA {}",
+        done, total, e.environment, e.episodeReturn, f.cd, -f.dragReduction, f.stdCl, f.absCl, perEpisode,
+        formatDuration(perEpisode * static_cast<double>(total - done)));
 }
 
 void DrlTraining::evaluate() {
     // The same episodes every time, with seeds apart from the training's (the flow's start is the stored
     // state anyway).
-    const std::uint64_t seed = rl::deriveSeed(properties_.training.seed, std::numeric_limits<std::uint64_t>::max());
+    const std::uint64_t seed =
+        rl::deriveSeed(properties_.training.seed, std::numeric_limits<std::uint64_t>::max());
     const std::vector<rl::EpisodeSummary> episodes = rl::evaluateEpisodes(
         agent_->actor(), *environments_.front(), *lifter_, properties_.training.evaluationEpisodes, seed);
     const double baseline = environments_.front()->baselineDrag();
@@ -298,8 +304,11 @@ void DrlTraining::evaluate() {
     for (const rl::EpisodeSummary& e : episodes) {
         const EpisodeForces f = episodeForces(e.infoMeans, baseline);
         ret += e.episodeReturn / double(episodes.size());
-        for (auto [sum, value] : {std::pair{&mean.cd, f.cd}, {&mean.cl, f.cl}, {&mean.stdCl, f.stdCl},
-                                  {&mean.absCl, f.absCl}, {&mean.dragReduction, f.dragReduction}})
+        for (auto [sum, value] : {std::pair{&mean.cd, f.cd},
+                                  {&mean.cl, f.cl},
+                                  {&mean.stdCl, f.stdCl},
+                                  {&mean.absCl, f.absCl},
+                                  {&mean.dragReduction, f.dragReduction}})
             *sum += value / double(episodes.size());
     }
     const rl::Agent::Counters& c = agent_->counters();

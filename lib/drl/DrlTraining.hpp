@@ -43,15 +43,16 @@ struct LearningCurve {
 };
 /// Reads `file` (an empty curve if it does not exist); a row of fewer than `columns` numbers (a killed run)
 /// is left out.  Episodes count from 1: those of a file without the mark that says so (an earlier version's
-/// learning curve, counted from 0) are renumbered (rows and lines).  Also reads the other tables of training/.
+/// learning curve, counted from 0) are renumbered (rows and lines).  Also reads the other tables of
+/// training/.
 LearningCurve readLearningCurve(const std::filesystem::path& file, std::size_t columns = 10);
 
 /// Where a training's wall time went (this run, not before a resume).
 struct TrainingThroughput {
-    long envSteps = 0;            // actions, over all environments
-    long updates = 0;             // the agent's gradient steps
+    long envSteps = 0;               // actions, over all environments
+    long updates = 0;                // the agent's gradient steps
     double environmentSeconds = 0.0; // stepping the flows (side by side)
-    double agentSeconds = 0.0;    // acting, lifting, remembering, learning
+    double agentSeconds = 0.0;       // acting, lifting, remembering, learning
 };
 
 /// The value of dfTrain's and probeSweep's -threads as sac.threads takes it, `auto` resolved to one per core;
@@ -60,8 +61,10 @@ int updateThreadsOption(const std::string& value);
 
 class DrlTraining {
 public:
-    /// `updateThreads`, if given, replaces agentProperties' sac.threads (which changes no result: rl/Gemm.hpp).
-    DrlTraining(const std::filesystem::path& caseDir, bool resume, std::optional<int> updateThreads = std::nullopt);
+    /// `updateThreads`, if given, replaces agentProperties' sac.threads (which changes no result:
+    /// rl/Gemm.hpp).
+    DrlTraining(const std::filesystem::path& caseDir, bool resume,
+                std::optional<int> updateThreads = std::nullopt);
 
     /// Trains to the planned episode count, printing a line per episode. Returns the episodes run.
     long run();
@@ -95,7 +98,7 @@ private:
     std::unique_ptr<rl::Agent> agent_;
     std::unique_ptr<rl::StateLifter> lifter_;
     std::ofstream curve_, diagnostics_, evaluation_;
-    double wallOffset_ = 0.0; // wall time of the run before a resume
+    double wallOffset_ = 0.0;          // wall time of the run before a resume
     std::optional<double> bestReturn_; // of the deterministic evaluations so far (policy.best's)
     double wallStart_ = 0.0;
     TrainingThroughput throughput_;

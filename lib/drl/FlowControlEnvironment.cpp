@@ -19,7 +19,8 @@ EnvironmentSettings EnvironmentSettings::read(const Dictionary& d) {
     return s;
 }
 
-std::pair<EnvironmentSettings, ActuationSettings> readEnvironmentProperties(const std::filesystem::path& caseDir) {
+std::pair<EnvironmentSettings, ActuationSettings>
+readEnvironmentProperties(const std::filesystem::path& caseDir) {
     const Dictionary d = Dictionary::readFile(CaseDirectory(caseDir).constant("controlProperties"));
     d.ignore("controller");
     std::pair<EnvironmentSettings, ActuationSettings> s;
@@ -38,7 +39,8 @@ FlowCaseOptions environmentOptions(const std::filesystem::path& caseDir, const E
     FlowCaseOptions o;
     o.startTime = s.initialTime ? *s.initialTime : CaseDirectory(caseDir).latestTime();
     o.functionObjects = false;
-    o.requireOwnPlant = true; // episodes start from a developed flow of this case's plant (run/PlantRecord.hpp)
+    o.requireOwnPlant =
+        true; // episodes start from a developed flow of this case's plant (run/PlantRecord.hpp)
     return o;
 }
 
@@ -57,8 +59,9 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
                                             : stepsPerAction_),
       sensors_(case_.mesh(), SensorLayout::readFile(case_.caseDir().constant("sensorProperties"))) {
     if (!case_.forceSettings())
-        throw InputError(fmt::format("{}: the environment needs a forceCoeffs function (its reward is the drag)",
-                                     case_.caseDir().system("controlDict").string()));
+        throw InputError(
+            fmt::format("{}: the environment needs a forceCoeffs function (its reward is the drag)",
+                        case_.caseDir().system("controlDict").string()));
     const auto& [forceName, forceSettings] = *case_.forceSettings();
     forceSettings_ = forceSettings;
     forcePatches_ = forcePatchIds(case_.mesh(), forceSettings_.patches, forceName);
@@ -69,11 +72,12 @@ FlowControlEnvironment::FlowControlEnvironment(const std::filesystem::path& case
     // A window reaching before the stored run's start would take in its start-up transient unnoticed.
     const double windowStart = initial_.time - settings_.baselineWindow;
     if (!history.time().empty() && windowStart < history.time().front())
-        throw InputError(settings_.baselineWindowLocation,
-                         fmt::format("the window [{:g}, {:g}] reaches before the start of the stored run at t = {:g} "
-                                     "({}); baselineWindow can be at most {:g}",
-                                     windowStart, initial_.time, history.time().front(), history.describeSources(),
-                                     initial_.time - history.time().front()));
+        throw InputError(
+            settings_.baselineWindowLocation,
+            fmt::format("the window [{:g}, {:g}] reaches before the start of the stored run at t = {:g} "
+                        "({}); baselineWindow can be at most {:g}",
+                        windowStart, initial_.time, history.time().front(), history.describeSources(),
+                        initial_.time - history.time().front()));
     reward_.baselineCd = dfdrl::baselineDrag(history, windowStart, initial_.time);
     if (rewardSamples_ > stepsPerAction_)
         keepStoredSamples(history);
@@ -86,18 +90,20 @@ void FlowControlEnvironment::keepStoredSamples(const ForceHistory& history) {
     const auto end = std::upper_bound(t.begin(), t.end(), initial_.time + 1e-6 * dt);
     const auto n = static_cast<std::ptrdiff_t>(rewardSamples_);
     if (end - t.begin() < n)
-        throw InputError(settings_.rewardWindowLocation,
-                         fmt::format("rewardWindow {:g} averages the last {} samples, and {} has only {} up to the "
-                                     "stored state at t = {:g}",
-                                     *settings_.rewardWindow, rewardSamples_, history.describeSources(),
-                                     end - t.begin(), initial_.time));
+        throw InputError(
+            settings_.rewardWindowLocation,
+            fmt::format("rewardWindow {:g} averages the last {} samples, and {} has only {} up to the "
+                        "stored state at t = {:g}",
+                        *settings_.rewardWindow, rewardSamples_, history.describeSources(), end - t.begin(),
+                        initial_.time));
     const std::size_t first = static_cast<std::size_t>(end - t.begin() - n);
     for (std::size_t i = first + 1; i < first + rewardSamples_; ++i)
         if (std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt)
-            throw InputError(settings_.rewardWindowLocation,
-                             fmt::format("rewardWindow {:g} reaches back into the stored run's forces, which {} "
-                                         "holds at t = {:g} and {:g}, not once per time step of {:g}",
-                                         *settings_.rewardWindow, history.describeSources(), t[i - 1], t[i], dt));
+            throw InputError(
+                settings_.rewardWindowLocation,
+                fmt::format("rewardWindow {:g} reaches back into the stored run's forces, which {} "
+                            "holds at t = {:g} and {:g}, not once per time step of {:g}",
+                            *settings_.rewardWindow, history.describeSources(), t[i - 1], t[i], dt));
     const std::vector<double>& cd = history.column("Cd");
     const std::vector<double>& cl = history.column("Cl");
     storedCd_.assign(cd.begin() + static_cast<std::ptrdiff_t>(first), cd.begin() + (end - t.begin()));
@@ -172,11 +178,13 @@ std::vector<std::string> FlowControlEnvironment::describe() const {
     std::vector<std::string> lines{
         fmt::format("environment : reset to t = {:g}, {} actions of {} steps per episode", initial_.time,
                     settings_.actionsPerEpisode, stepsPerAction_),
-        fmt::format("reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|, <> over "
-                    "the last {} steps{}",
-                    reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time,
-                    reward_.liftWeight, rewardSamples_,
-                    rewardSamples_ == stepsPerAction_ ? " (the action's)" : fmt::format(" ({:g})", *settings_.rewardWindow)),
+        fmt::format(
+            "reward      : C_D,baseline {:.4f} (stored run, [{:g}, {:g}]) - <C_D> - {:g} |<C_L>|, <> over "
+            "the last {} steps{}",
+            reward_.baselineCd, initial_.time - settings_.baselineWindow, initial_.time, reward_.liftWeight,
+            rewardSamples_,
+            rewardSamples_ == stepsPerAction_ ? " (the action's)"
+                                              : fmt::format(" ({:g})", *settings_.rewardWindow)),
         fmt::format("sensors     : {} ({} readings)", sensors_.layout().name, sensors_.nReadings())};
     for (const std::string& line : actuators_.describe())
         lines.push_back(line);

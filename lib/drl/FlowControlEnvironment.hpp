@@ -58,7 +58,8 @@ struct EnvironmentSettings {
 
 /// The `environment` and the actuators' entries of the case's constant/controlProperties (all
 /// optional; `controller` is cylinderFoamDRL's and ignored).
-std::pair<EnvironmentSettings, ActuationSettings> readEnvironmentProperties(const std::filesystem::path& caseDir);
+std::pair<EnvironmentSettings, ActuationSettings>
+readEnvironmentProperties(const std::filesystem::path& caseDir);
 
 class FlowControlEnvironment : public rl::Environment {
 public:
@@ -112,7 +113,7 @@ private:
     FlowState initial_;
     Eigen::VectorXd initialAmplitudes_;
     int actions_ = 0;
-    std::vector<double> cd_, cl_; // the current action period's samples
+    std::vector<double> cd_, cl_;             // the current action period's samples
     std::vector<double> storedCd_, storedCl_; // the reward window's start at a reset: the stored run's
     std::vector<double> windowCd_, windowCl_; // the reward's window, oldest first
 };

@@ -12,7 +12,8 @@ namespace dfdrl {
 
 namespace {
 
-void rewriteYaml(const std::filesystem::path& file, const std::string& note, const std::function<void(YAML::Node&)>& edit) {
+void rewriteYaml(const std::filesystem::path& file, const std::string& note,
+                 const std::function<void(YAML::Node&)>& edit) {
     YAML::Node node = YAML::LoadFile(file.string());
     edit(node);
     YAML::Emitter out;
@@ -31,7 +32,8 @@ EvaluationCase prepareEvaluationCase(const std::filesystem::path& caseDir, const
     const long actions = plan.actions > 0 ? plan.actions : env.actionsPerEpisode;
     result.endTime = result.startTime + static_cast<double>(actions) * actuation.actionInterval;
     if (!fs::exists(plan.policy))
-        throw IOError(fmt::format("there is no policy file '{}' (dfTrain writes training/policy)", plan.policy.string()));
+        throw IOError(fmt::format("there is no policy file '{}' (dfTrain writes training/policy)",
+                                  plan.policy.string()));
 
     result.dir = plan.output;
     result.plantReference = source.root() / CaseDirectory::timeName(source.times().front(), 8);
@@ -47,7 +49,8 @@ EvaluationCase prepareEvaluationCase(const std::filesystem::path& caseDir, const
     FieldAverage::removeFrom(result.dir / timeName); // the controlled run averages afresh
 
     const std::string note = fmt::format("written by dfEval from {}", fs::absolute(caseDir).string());
-    const double writeInterval = plan.writeInterval > 0 ? plan.writeInterval : result.endTime - result.startTime;
+    const double writeInterval =
+        plan.writeInterval > 0 ? plan.writeInterval : result.endTime - result.startTime;
     rewriteYaml(result.dir / "system/controlDict", note, [&](YAML::Node& d) {
         d["startFrom"] = "startTime";
         d["startTime"] = result.startTime;

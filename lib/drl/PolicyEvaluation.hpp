@@ -14,10 +14,10 @@
 namespace dfdrl {
 
 struct EvaluationPlan {
-    std::filesystem::path policy;  // the policy file
-    long actions = 0;              // action periods to run (0: the episode length)
-    double writeInterval = 0.0;    // between written fields (0: only the end)
-    std::filesystem::path output;  // the evaluation case
+    std::filesystem::path policy; // the policy file
+    long actions = 0;             // action periods to run (0: the episode length)
+    double writeInterval = 0.0;   // between written fields (0: only the end)
+    std::filesystem::path output; // the evaluation case
 };
 
 struct EvaluationCase {

@@ -17,11 +17,11 @@
 #include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
-#include "drl/DrlTraining.hpp"
-#include "drl/FlowControlEnvironment.hpp"
 #include "core/Log.hpp"
 #include "core/Timer.hpp"
 #include "core/Version.hpp"
+#include "drl/DrlTraining.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/OutputFolder.hpp"
 #include "postProcessing/ForceSummary.hpp"
@@ -72,14 +72,17 @@ std::vector<std::string> readStates(const Dictionary& d, const std::vector<std::
     std::vector<std::string> states = d.getOr<std::vector<std::string>>("states", fallback);
     for (const std::string& s : states)
         if (s != "dynamicFeature" && s != "vanilla")
-            throw d.error("states", fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
+            throw d.error("states",
+                          fmt::format("unknown state '{}'; valid choices are: dynamicFeature, vanilla", s));
     return states;
 }
 
-std::string entryName(const std::string& layout, const std::string& parameter, const std::string& state, long seed) {
+std::string entryName(const std::string& layout, const std::string& parameter, const std::string& state,
+                      long seed) {
     std::string p = parameter;
     p.erase(std::remove(p.begin(), p.end(), ' '), p.end());
-    return fmt::format("{}{}{}-{}-seed{}", layout, p.empty() ? "" : "-", p, state == "vanilla" ? "vanilla" : "DF", seed);
+    return fmt::format("{}{}{}-{}-seed{}", layout, p.empty() ? "" : "-", p,
+                       state == "vanilla" ? "vanilla" : "DF", seed);
 }
 
 /// The share of an entry's training done: the episodes in its learning curve over those its
@@ -126,18 +129,23 @@ EvaluationFigures evaluationFigures(const fs::path& results) {
     const std::map<std::string, double> s = readForceSummaryEntries(file);
     for (const char* key : {"meanCl", "stdCl"})
         if (!s.contains(key))
-            throw InputError(fmt::format("{}: no {} (dfEval's summary of the entry's policy)", file.string(), key));
+            throw InputError(
+                fmt::format("{}: no {} (dfEval's summary of the entry's policy)", file.string(), key));
     EvaluationFigures f{.meanCl = s.at("meanCl"), .stdCl = s.at("stdCl")};
-    // The keys follow ForceSummary::entries(): actions, then meanX, meanAbsX, rmsX, meanAbsChangeX per column X.
+    // The keys follow ForceSummary::entries(): actions, then meanX, meanAbsX, rmsX, meanAbsChangeX per column
+    // X.
     for (const auto& [key, value] : s)
         if (key.starts_with("meanAbsChange")) {
-            f.actuationChange = value; // the map's order: the first column alphabetically, Qstar_jet1 before jet2
+            f.actuationChange =
+                value; // the map's order: the first column alphabetically, Qstar_jet1 before jet2
             break;
         }
     return f;
 }
 
-fs::path resultsOf(const fs::path& caseDir, const SweepEntry& entry) { return caseDir / "sweep" / entry.name / "results"; }
+fs::path resultsOf(const fs::path& caseDir, const SweepEntry& entry) {
+    return caseDir / "sweep" / entry.name / "results";
+}
 
 /// `overlay`'s keys laid over `base`: maps merged key by key, any other value replaced.
 void layOver(YAML::Node base, const YAML::Node& overlay) {
@@ -174,16 +182,18 @@ std::string agentPropertiesOf(const fs::path& parent, const SweepEntry& entry, c
     return "# written by probeSweep\n" + emitBlock(agent) + "\n";
 }
 
-std::string sensorPropertiesOf(const SweepEntry& entry) { return "# written by probeSweep\n" + entry.sensorYaml + "\n"; }
+std::string sensorPropertiesOf(const SweepEntry& entry) {
+    return "# written by probeSweep\n" + entry.sensorYaml + "\n";
+}
 
 /// The dictionaries an entry's results record (relative to the case), and what the sweep gives each now.
-std::vector<std::pair<std::string, std::string>> expectedSettings(const fs::path& parent, const SweepEntry& entry,
-                                                                  const SweepPlan& plan) {
+std::vector<std::pair<std::string, std::string>>
+expectedSettings(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan) {
     std::vector<std::pair<std::string, std::string>> files = {
         {"constant/agentProperties", agentPropertiesOf(parent, entry, plan)},
         {"constant/sensorProperties", sensorPropertiesOf(entry)}};
-    for (const char* name : {"constant/controlProperties", "constant/transportProperties", "system/controlDict",
-                             "system/fvSchemes", "system/fvSolution"})
+    for (const char* name : {"constant/controlProperties", "constant/transportProperties",
+                             "system/controlDict", "system/fvSchemes", "system/fvSolution"})
         if (fs::exists(parent / name)) {
             std::ifstream in(parent / name);
             files.emplace_back(name, std::string(std::istreambuf_iterator<char>(in), {}));
@@ -197,8 +207,9 @@ std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node
     if (a.Type() != b.Type())
         return fmt::format("{}: {} against {}", where, emit(a), emit(b));
     if (a.IsScalar())
-        return a.Scalar() == b.Scalar() ? std::nullopt
-                                        : std::optional(fmt::format("{}: {} against {}", where, a.Scalar(), b.Scalar()));
+        return a.Scalar() == b.Scalar()
+                   ? std::nullopt
+                   : std::optional(fmt::format("{}: {} against {}", where, a.Scalar(), b.Scalar()));
     if (a.IsSequence()) {
         if (a.size() != b.size())
             return fmt::format("{}: {} against {}", where, emit(a), emit(b));
@@ -218,19 +229,21 @@ std::optional<std::string> firstDifference(const YAML::Node& a, const YAML::Node
         }
         for (const auto& kv : b)
             if (!a[kv.first.as<std::string>()])
-                return fmt::format("{}: nothing against {}", keyPath(kv.first.as<std::string>()), emit(kv.second));
+                return fmt::format("{}: nothing against {}", keyPath(kv.first.as<std::string>()),
+                                   emit(kv.second));
     }
     return std::nullopt;
 }
 
 /// Refuses (InputError) an entry whose settings (the dictionaries under `settingsRoot`: its results'
 /// settings/ or a started sub-case itself) differ from what the sweep gives it now; `what` names it.
-void checkSettings(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan, const fs::path& settingsRoot,
-                   const fs::path& what) {
+void checkSettings(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan,
+                   const fs::path& settingsRoot, const fs::path& what) {
     const auto refuse = [&](const std::string& difference) {
-        return InputError(fmt::format("sweep entry {} has other settings than the sweep gives it now: {}; remove {} "
-                                      "to run it again, or restore the settings it ran with",
-                                      entry.name, difference, what.string()));
+        return InputError(
+            fmt::format("sweep entry {} has other settings than the sweep gives it now: {}; remove {} "
+                        "to run it again, or restore the settings it ran with",
+                        entry.name, difference, what.string()));
     };
     for (const auto& [name, expected] : expectedSettings(parent, entry, plan)) {
         const fs::path recorded = settingsRoot / name;
@@ -242,14 +255,16 @@ void checkSettings(const fs::path& parent, const SweepEntry& entry, const SweepP
 }
 
 /// The same for a finished entry's results folder, with the evaluation it ran.
-void checkResults(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan, const fs::path& results) {
+void checkResults(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan,
+                  const fs::path& results) {
     checkSettings(parent, entry, plan, results / "settings", results);
     const fs::path file = results / "result.dat";
     const YAML::Node result = YAML::LoadFile(file.string());
     if (result["evaluationActions"].as<long>(-1) != plan.evaluationActions)
         throw InputError(fmt::format("sweep entry {} has other settings than the sweep gives it now: {}, "
                                      "evaluationActions: {} against {}; remove {} to run it again",
-                                     entry.name, file.string(), result["evaluationActions"].as<std::string>("nothing"),
+                                     entry.name, file.string(),
+                                     result["evaluationActions"].as<std::string>("nothing"),
                                      plan.evaluationActions, results.string()));
 }
 
@@ -269,20 +284,22 @@ void packResults(const fs::path& sub, const SweepEntry& entry, const SweepPlan& 
     take(sub / "evaluation/postProcessing/forceCoeffs/summary.dat", "forceSummary.dat");
     take(sub / "evaluation/postProcessing/forceCoeffs/spectrum/psd.dat", "psd.dat");
     take(sub / "log.dfEval", "log.dfEval");
-    for (const char* name : {"constant/agentProperties", "constant/sensorProperties", "constant/controlProperties",
-                             "constant/transportProperties", "system/controlDict", "system/fvSchemes", "system/fvSolution"})
+    for (const char* name :
+         {"constant/agentProperties", "constant/sensorProperties", "constant/controlProperties",
+          "constant/transportProperties", "system/controlDict", "system/fvSchemes", "system/fvSolution"})
         if (fs::exists(sub / name)) {
             fs::create_directories((partial / "settings" / name).parent_path());
             fs::copy_file(sub / name, partial / "settings" / name);
         }
-    writeFileAtomically(partial / "result.dat",
-                        fmt::format("# probeSweep: one finished entry; meanCd, return, stdCl over the last 10 training "
-                                    "episodes, dragReduction [%] dfEval's\nname: {}\nlayout: {}\nparameter: \"{}\"\n"
-                                    "state: {}\nseed: {}\nevaluationActions: {}\nmeanCd: {:.9g}\nreturn: {:.9g}\n"
-                                    "stdCl: {:.9g}\ndragReduction: {:.9g}\nbuild: \"{}\"\n",
-                                    entry.name, entry.layout, entry.parameter, entry.state, entry.seed,
-                                    plan.evaluationActions, r.meanCd, r.meanReturn, r.stdCl, r.dragReduction,
-                                    buildVersion()));
+    writeFileAtomically(
+        partial / "result.dat",
+        fmt::format("# probeSweep: one finished entry; meanCd, return, stdCl over the last 10 training "
+                    "episodes, dragReduction [%] dfEval's\nname: {}\nlayout: {}\nparameter: \"{}\"\n"
+                    "state: {}\nseed: {}\nevaluationActions: {}\nmeanCd: {:.9g}\nreturn: {:.9g}\n"
+                    "stdCl: {:.9g}\ndragReduction: {:.9g}\nbuild: \"{}\"\n",
+                    entry.name, entry.layout, entry.parameter, entry.state, entry.seed,
+                    plan.evaluationActions, r.meanCd, r.meanReturn, r.stdCl, r.dragReduction,
+                    buildVersion()));
     fs::remove_all(results);
     fs::rename(partial, results);
 }
@@ -306,7 +323,8 @@ void linkInto(const fs::path& target, const fs::path& link) {
 
 /// The sub-case of `entry` (made once; a re-run keeps it and its training). One whose making was
 /// interrupted (it has no agentProperties yet, which is written last) is made again, if probeSweep made it.
-fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan, double initialTime) {
+fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const SweepPlan& plan,
+                        double initialTime) {
     const fs::path sub = parent / "sweep" / entry.name;
     if (fs::exists(sub / "constant/agentProperties"))
         return sub;
@@ -314,7 +332,8 @@ fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const S
     fs::create_directories(sub / "constant");
     fs::copy(parent / "system", sub / "system", fs::copy_options::recursive);
     for (const char* file : {"transportProperties", "controlProperties"})
-        fs::copy_file(parent / "constant" / file, sub / "constant" / file, fs::copy_options::overwrite_existing);
+        fs::copy_file(parent / "constant" / file, sub / "constant" / file,
+                      fs::copy_options::overwrite_existing);
     linkInto(parent / "constant/polyMesh", sub / "constant/polyMesh");
     const std::string time = CaseDirectory::timeName(initialTime);
     linkInto(parent / time, sub / time);
@@ -328,7 +347,6 @@ fs::path prepareSubCase(const fs::path& parent, const SweepEntry& entry, const S
     return sub;
 }
 
-
 /// probeSweepDict's `agent:` (YAML; "" without one), checked: it may not set what the sweep sets per entry,
 /// and the parent's agentProperties with it laid over must be one dfTrain accepts.
 std::string readAgentOverlay(const Dictionary& sweep, const Dictionary& parentAgent) {
@@ -339,13 +357,14 @@ std::string readAgentOverlay(const Dictionary& sweep, const Dictionary& parentAg
     struct SweepKey {
         const char *block, *key, *instead;
     };
-    for (const SweepKey& k : {SweepKey{"state", "type", "states"},
-                              SweepKey{"training", "seed", "repeats (seeds from agentProperties' training.seed)"},
-                              SweepKey{"training", "environments", "environments"},
-                              SweepKey{"training", "episodes", "episodes"}})
+    for (const SweepKey& k :
+         {SweepKey{"state", "type", "states"},
+          SweepKey{"training", "seed", "repeats (seeds from agentProperties' training.seed)"},
+          SweepKey{"training", "environments", "environments"}, SweepKey{"training", "episodes", "episodes"}})
         if (const YAML::Node block = overlay->node()[k.block]; block && block.IsMap() && block[k.key])
-            throw InputError(overlay->location(), fmt::format("{}.{} is set per entry by the sweep: use its {}",
-                                                              k.block, k.key, k.instead));
+            throw InputError(
+                overlay->location(),
+                fmt::format("{}.{} is set per entry by the sweep: use its {}", k.block, k.key, k.instead));
     YAML::Node merged = YAML::Clone(parentAgent.node());
     layOver(merged, overlay->node());
     const std::string label = "merged agentProperties";
@@ -356,14 +375,16 @@ std::string readAgentOverlay(const Dictionary& sweep, const Dictionary& parentAg
         std::string what = e.what();
         if (what.starts_with(label + ":")) {
             std::size_t at = label.size() + 1;
-            if (const std::size_t end = what.find_first_not_of("0123456789", at); end > at && what[end] == ':')
+            if (const std::size_t end = what.find_first_not_of("0123456789", at);
+                end > at && what[end] == ':')
                 at = end + 1;
             what.erase(0, at);
         }
-        throw InputError(overlay->location(),
-                         fmt::format("the entries' agentProperties (the case's, with this laid over) would be "
-                                     "refused: {}",
-                                     what));
+        throw InputError(
+            overlay->location(),
+            fmt::format("the entries' agentProperties (the case's, with this laid over) would be "
+                        "refused: {}",
+                        what));
     }
     return emitBlock(overlay->node());
 }
@@ -411,8 +432,9 @@ SweepPlan SweepPlan::read(const fs::path& caseDir) {
                     e.name = entryName(e.layout, parameter, state, e.seed);
                     for (const SweepEntry& other : plan.entries)
                         if (other.name == e.name)
-                            throw InputError(item.location(),
-                                             fmt::format("this layout gives the entry {} a second time", e.name));
+                            throw InputError(
+                                item.location(),
+                                fmt::format("this layout gives the entry {} a second time", e.name));
                     plan.entries.push_back(e);
                 }
         }
@@ -432,9 +454,12 @@ EntryStatus entryStatus(const fs::path& caseDir, const SweepEntry& entry) {
 
 const char* toString(EntryStatus status) {
     switch (status) {
-    case EntryStatus::finished: return "finished";
-    case EntryStatus::started: return "started";
-    case EntryStatus::toRun: break;
+    case EntryStatus::finished:
+        return "finished";
+    case EntryStatus::started:
+        return "started";
+    case EntryStatus::toRun:
+        break;
     }
     return "to run";
 }
@@ -446,15 +471,17 @@ const SweepEntry& findEntry(const SweepPlan& plan, const std::string& name) {
             return e;
         names += (names.empty() ? "" : ", ") + e.name;
     }
-    throw InputError(fmt::format("no sweep entry '{}' in system/probeSweepDict; its entries are: {}", name, names));
+    throw InputError(
+        fmt::format("no sweep entry '{}' in system/probeSweepDict; its entries are: {}", name, names));
 }
 
 std::size_t writeSweepSummary(const fs::path& caseDir, const SweepPlan& plan) {
-    std::string text = "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
-                       "dfEval's drag reduction [%], mean and std of C_L, and the mean |change| between actions of "
-                       "its first actuator (Qstar_jet1 for the jets; nan if its summary predates it)\n"
-                       "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"
-                       "\tevaluationMeanCl\tevaluationStdCl\tactuationChange\n";
+    std::string text =
+        "# probeSweep summary: over the last 10 training episodes meanCd, return, stdCl; then "
+        "dfEval's drag reduction [%], mean and std of C_L, and the mean |change| between actions of "
+        "its first actuator (Qstar_jet1 for the jets; nan if its summary predates it)\n"
+        "# name\tlayout\tparameter\tstate\tseed\tmeanCd\treturn\tstdCl\tdragReduction"
+        "\tevaluationMeanCl\tevaluationStdCl\tactuationChange\n";
     std::size_t rows = 0;
     std::map<std::string, std::vector<std::string>> builds; // build → entries
     for (const SweepEntry& e : plan.entries) {
@@ -465,9 +492,10 @@ std::size_t writeSweepSummary(const fs::path& caseDir, const SweepPlan& plan) {
         const SweepResult r = readResult(results);
         builds[r.build.empty() ? "unrecorded" : r.build].push_back(e.name);
         const EvaluationFigures f = evaluationFigures(results);
-        text += fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\t{:.6g}\t{:.6g}\t{:.6g}\n", e.name,
-                            e.layout, e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd, r.meanReturn,
-                            r.stdCl, r.dragReduction, f.meanCl, f.stdCl, f.actuationChange);
+        text +=
+            fmt::format("{}\t{}\t{}\t{}\t{}\t{:.6g}\t{:.6g}\t{:.6g}\t{:.4g}\t{:.6g}\t{:.6g}\t{:.6g}\n",
+                        e.name, e.layout, e.parameter.empty() ? "-" : e.parameter, e.state, e.seed, r.meanCd,
+                        r.meanReturn, r.stdCl, r.dragReduction, f.meanCl, f.stdCl, f.actuationChange);
         ++rows;
     }
     writeFileAtomically(caseDir / "sweep/summary.dat", text);
@@ -488,7 +516,8 @@ std::vector<std::string> unplannedResults(const fs::path& caseDir, const SweepPl
     for (const auto& dir : fs::directory_iterator(caseDir / "sweep")) {
         const std::string name = dir.path().filename().string();
         if (fs::exists(dir.path() / "results/result.dat") &&
-            std::none_of(plan.entries.begin(), plan.entries.end(), [&](const SweepEntry& e) { return e.name == name; }))
+            std::none_of(plan.entries.begin(), plan.entries.end(),
+                         [&](const SweepEntry& e) { return e.name == name; }))
             names.push_back(name);
     }
     std::sort(names.begin(), names.end());
@@ -511,7 +540,8 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const std::vec
     for (std::size_t i : entries) {
         const SweepEntry& e = plan.entries[i];
         // An entry an earlier probeSweep finished before results/ folders existed: pack it now.
-        if (entryStatus(caseDir, e) != EntryStatus::finished && fs::exists(sweepDir / e.name / "result.dat")) {
+        if (entryStatus(caseDir, e) != EntryStatus::finished &&
+            fs::exists(sweepDir / e.name / "result.dat")) {
             packResults(sweepDir / e.name, e, plan);
             checkResults(caseDir, e, plan, resultsOf(caseDir, e));
         }
@@ -568,21 +598,22 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const std::vec
                 }
             }
             const bool resume = fs::exists(sub / "training/checkpoint");
-            // A resumed training appends to its log, as runApplication does: the log of the earlier part stays.
-            const std::string train = fmt::format(
-                "'{}' -case '{}' {} {} {} '{}' 2>&1", (binDir / "dfTrain").string(), sub.string(),
-                resume ? "-resume" : "", threads ? fmt::format("-threads {}", *threads) : "", resume ? ">>" : ">",
-                (sub / "log.dfTrain").string());
-            const std::string eval =
-                fmt::format("'{}' -case '{}' {} > '{}' 2>&1", (binDir / "dfEval").string(), sub.string(),
-                            plan.evaluationActions > 0 ? fmt::format("-actions {}", plan.evaluationActions) : "",
-                            (sub / "log.dfEval").string());
+            // A resumed training appends to its log, as runApplication does: the log of the earlier part
+            // stays.
+            const std::string train =
+                fmt::format("'{}' -case '{}' {} {} {} '{}' 2>&1", (binDir / "dfTrain").string(), sub.string(),
+                            resume ? "-resume" : "", threads ? fmt::format("-threads {}", *threads) : "",
+                            resume ? ">>" : ">", (sub / "log.dfTrain").string());
+            const std::string eval = fmt::format(
+                "'{}' -case '{}' {} > '{}' 2>&1", (binDir / "dfEval").string(), sub.string(),
+                plan.evaluationActions > 0 ? fmt::format("-actions {}", plan.evaluationActions) : "",
+                (sub / "log.dfEval").string());
             const double t0 = wallTime();
             const bool ok = std::system(train.c_str()) == 0 && std::system(eval.c_str()) == 0;
             std::lock_guard lock(mutex);
             if (!ok) {
-                failure = fmt::format("entry {} failed: see {} and {}", entry.name, (sub / "log.dfTrain").string(),
-                                      (sub / "log.dfEval").string());
+                failure = fmt::format("entry {} failed: see {} and {}", entry.name,
+                                      (sub / "log.dfTrain").string(), (sub / "log.dfEval").string());
                 return;
             }
             SweepResult r;
@@ -595,9 +626,10 @@ int runProbeSweep(const fs::path& caseDir, const SweepPlan& plan, const std::vec
                 return;
             }
             ++finished;
-            log::info("[{}/{}] {}: drag reduction {:.2f} %, last-10 mean Cd {:.4f}, std Cl {:.3f} ({}{})  ETA {}",
-                      finished, todo.size(), entry.name, r.dragReduction, r.meanCd, r.stdCl,
-                      formatDuration(wallTime() - t0), resume ? ", resumed" : "", eta());
+            log::info(
+                "[{}/{}] {}: drag reduction {:.2f} %, last-10 mean Cd {:.4f}, std Cl {:.3f} ({}{})  ETA {}",
+                finished, todo.size(), entry.name, r.dragReduction, r.meanCd, r.stdCl,
+                formatDuration(wallTime() - t0), resume ? ", resumed" : "", eta());
         }
     };
     std::vector<std::thread> workers;

@@ -33,8 +33,9 @@
 //
 // An entry with results/result.dat is finished and skipped.  sweep/summary.dat holds a row per
 // finished entry (name, layout, parameter, state, seed, meanCd, return, stdCl, dragReduction, and
-// dfEval's evaluationMeanCl, evaluationStdCl, actuationChange), read from the results folders only; an entry whose settings differ from what the sweep would give it
-// now is refused (the file and key named), so one summary never mixes two setups.
+// dfEval's evaluationMeanCl, evaluationStdCl, actuationChange), read from the results folders only; an entry
+// whose settings differ from what the sweep would give it now is refused (the file and key named), so one
+// summary never mixes two setups.
 //
 // Entries can run anywhere (probeSweep -entry NAME on another machine or as a job-array task) and be
 // collected: copy their results/ folders back to <case>/sweep/<name>/results/ and run -collect.
@@ -48,11 +49,11 @@
 namespace dfdrl {
 
 struct SweepEntry {
-    std::string name;        // e.g. L_III-theta150-DF-seed0
-    std::string layout;      // L_I, L_II, L_III, points, patchProbes
-    std::string parameter;   // "theta 150", "N 4", or ""
-    std::string sensorYaml;  // constant/sensorProperties of the sub-case
-    std::string state;       // dynamicFeature | vanilla
+    std::string name;       // e.g. L_III-theta150-DF-seed0
+    std::string layout;     // L_I, L_II, L_III, points, patchProbes
+    std::string parameter;  // "theta 150", "N 4", or ""
+    std::string sensorYaml; // constant/sensorProperties of the sub-case
+    std::string state;      // dynamicFeature | vanilla
     long seed = 0;
 };
 
@@ -71,8 +72,8 @@ struct SweepPlan {
 
 struct SweepResult {
     double meanCd = 0, meanReturn = 0, stdCl = 0; // over the last 10 training episodes
-    double dragReduction = 0;                    // dfEval's [%]
-    std::string build;                           // buildVersion() of the probeSweep that packed it ("" before)
+    double dragReduction = 0;                     // dfEval's [%]
+    std::string build; // buildVersion() of the probeSweep that packed it ("" before)
 };
 
 /// Where an entry stands in `caseDir`: finished (results/result.dat), started (its sub-case exists), or not.
@@ -87,8 +88,9 @@ const SweepEntry& findEntry(const SweepPlan& plan, const std::string& name);
 /// dfTrain/dfEval binaries in `binDir`, then writes sweep/summary.dat; returns the entries run now.
 /// `updateThreads` is each dfTrain's -threads; without it, the cores shared among the trainings that run at
 /// once (at least 1 each), or, for one training, its sac.threads.
-int runProbeSweep(const std::filesystem::path& caseDir, const SweepPlan& plan, const std::vector<std::size_t>& entries,
-                  const std::filesystem::path& binDir, std::optional<int> updateThreads = std::nullopt);
+int runProbeSweep(const std::filesystem::path& caseDir, const SweepPlan& plan,
+                  const std::vector<std::size_t>& entries, const std::filesystem::path& binDir,
+                  std::optional<int> updateThreads = std::nullopt);
 
 /// Writes sweep/summary.dat from the finished entries' results folders (refusing, with an InputError naming
 /// the entry, file and key, any whose settings differ from the plan's); returns the entries tabulated.

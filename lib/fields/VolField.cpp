@@ -27,13 +27,15 @@ void BoundaryCondition::evaluate(const Eigen::MatrixXd& cellValues, Eigen::Ref<E
         for (int k = 0; k < nComponents_; ++k) {
             double extrapolated = cellValues(c, k);
             if (grad)
-                extrapolated += (*grad)(c, 3 * k) * t.x() + (*grad)(c, 3 * k + 1) * t.y() + (*grad)(c, 3 * k + 2) * t.z();
+                extrapolated +=
+                    (*grad)(c, 3 * k) * t.x() + (*grad)(c, 3 * k + 1) * t.y() + (*grad)(c, 3 * k + 2) * t.z();
             faceValues(i, k) = weight_(i, k) * ref_(i, k) + (1.0 - weight_(i, k)) * extrapolated;
         }
     }
 }
 
-VolField::VolField(std::string name, const PolyMesh& mesh, int nComponents, const foam::Dimensions& dimensions)
+VolField::VolField(std::string name, const PolyMesh& mesh, int nComponents,
+                   const foam::Dimensions& dimensions)
     : name_(std::move(name)), mesh_(mesh), nComponents_(nComponents), dimensions_(dimensions),
       cells_(Eigen::MatrixXd::Zero(mesh.nCells(), nComponents)),
       boundary_(Eigen::MatrixXd::Zero(mesh.nFaces() - mesh.nInternalFaces(), nComponents)),
@@ -62,7 +64,8 @@ void VolField::evaluateBoundary(const CellGradients* cellGradients) {
     const Label nInternal = mesh_.nInternalFaces();
     for (auto& bc : conditions_)
         if (bc)
-            bc->evaluate(cells_, boundary_.middleRows(bc->patch().start - nInternal, bc->size()), cellGradients);
+            bc->evaluate(cells_, boundary_.middleRows(bc->patch().start - nInternal, bc->size()),
+                         cellGradients);
 }
 
 } // namespace dfdrl

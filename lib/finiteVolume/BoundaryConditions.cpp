@@ -52,7 +52,8 @@ void registerStandardBoundaryConditions(BoundaryConditionRegistry& r) {
     });
     r.add("uniformFixedValue", [](const PolyMesh& m, Label p, int nc, const foam::Dict& d) {
         d.ignore("value");
-        return std::make_unique<UniformFixedValueCondition>(m, p, nc, readTimeFunction(d, "uniformValue", nc));
+        return std::make_unique<UniformFixedValueCondition>(m, p, nc,
+                                                            readTimeFunction(d, "uniformValue", nc));
     });
     for (const char* name : {"symmetry", "symmetryPlane"})
         r.add(name, [](const PolyMesh& m, Label p, int nc, const foam::Dict& d) {

@@ -19,8 +19,7 @@
 
 namespace dfdrl {
 
-using BoundaryConditionRegistry =
-    Registry<BoundaryCondition, const PolyMesh&, Label, int, const foam::Dict&>;
+using BoundaryConditionRegistry = Registry<BoundaryCondition, const PolyMesh&, Label, int, const foam::Dict&>;
 
 /// The registry, with the standard conditions registered on first use.
 BoundaryConditionRegistry& boundaryConditions();

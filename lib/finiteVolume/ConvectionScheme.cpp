@@ -11,9 +11,10 @@ ConvectionScheme ConvectionScheme::parse(const std::string& spec) {
     std::string word, rest;
     in >> word;
     const auto invalid = [&](const std::string& why) {
-        return InputError(fmt::format("{}'{}'; valid choices are: linear, linearUpwind, LUST, limitedLinearV <k> "
-                                      "with 0 < k <= 1",
-                                      why, spec));
+        return InputError(
+            fmt::format("{}'{}'; valid choices are: linear, linearUpwind, LUST, limitedLinearV <k> "
+                        "with 0 < k <= 1",
+                        why, spec));
     };
     ConvectionScheme s;
     if (word == "linear")
@@ -30,7 +31,8 @@ ConvectionScheme ConvectionScheme::parse(const std::string& spec) {
         throw invalid("unknown convection scheme ");
     }
     // OpenFOAM writes the gradient the upwind-biased schemes use: `linearUpwind grad(U)`; ours is U's.
-    if ((s.kind == ConvectionKind::linearUpwind || s.kind == ConvectionKind::LUST) && in >> rest && rest != "grad(U)")
+    if ((s.kind == ConvectionKind::linearUpwind || s.kind == ConvectionKind::LUST) && in >> rest &&
+        rest != "grad(U)")
         throw invalid("the gradient of '" + rest + "' is not U's in ");
     if (in >> rest)
         throw invalid("unexpected '" + rest + "' in ");

@@ -51,8 +51,9 @@ inline ImplicitWeights implicitWeights(ConvectionKind kind, double w, bool fromP
 /// upwind cell's gradient of component i; toFace = x_f − x_C, d = x_D − x_C.  The linear part is taken
 /// in owner–neighbour order whatever the flux's sign, so that linear is the same sum as ever.
 template <ConvectionKind K, int NC>
-inline void convectedFaceValue(const double* uP, const double* uN, double w, bool fromP, const double* const* gC,
-                               const Vector& toFace, const Vector& d, double k, double* uf) {
+inline void convectedFaceValue(const double* uP, const double* uN, double w, bool fromP,
+                               const double* const* gC, const Vector& toFace, const Vector& d, double k,
+                               double* uf) {
     double lin[NC];
     for (int i = 0; i < NC; ++i)
         lin[i] = w * uP[i] + (1.0 - w) * uN[i];

@@ -9,7 +9,9 @@ namespace dfdrl {
 
 namespace {
 
-std::string fieldClass(int nComponents) { return nComponents == 1 ? "volScalarField" : "volVectorField"; }
+std::string fieldClass(int nComponents) {
+    return nComponents == 1 ? "volScalarField" : "volVectorField";
+}
 
 /// The header says what the file holds: a file of another field (a p copied over U) is an error here,
 /// not a wrong result later.
@@ -18,8 +20,9 @@ void checkHeader(const foam::Dict& d, const std::string& name, int nComponents) 
         return;
     const foam::Header& h = *d.header();
     if (h.className != fieldClass(nComponents))
-        throw InputError(SourceLocation{d.file(), h.line, "FoamFile.class"},
-                         fmt::format("class '{}': the field {} is a {}", h.className, name, fieldClass(nComponents)));
+        throw InputError(
+            SourceLocation{d.file(), h.line, "FoamFile.class"},
+            fmt::format("class '{}': the field {} is a {}", h.className, name, fieldClass(nComponents)));
     if (h.object != name)
         throw InputError(SourceLocation{d.file(), h.line, "FoamFile.object"},
                          fmt::format("object '{}': this file must hold the field {}", h.object, name));
@@ -28,8 +31,8 @@ void checkHeader(const foam::Dict& d, const std::string& name, int nComponents) 
 void checkDimensions(const foam::Dict& d, const std::string& name, const foam::Dimensions& expected) {
     const foam::Dimensions given = d.dimensions("dimensions");
     if (given != expected)
-        throw d.error("dimensions", fmt::format("[{}] are not the dimensions of {}: [{}]", fmt::join(given, " "), name,
-                                                fmt::join(expected, " ")));
+        throw d.error("dimensions", fmt::format("[{}] are not the dimensions of {}: [{}]",
+                                                fmt::join(given, " "), name, fmt::join(expected, " ")));
 }
 
 /// Constraint types: the condition and the mesh's patch type must agree (OpenFOAM's rule).
@@ -39,8 +42,7 @@ bool isConstraintType(const std::string& type) {
 
 /// Calls f(patch, its dictionary) for every patch of d's boundaryField that carries values (not empty),
 /// for files written with calculated patches (a `type` and a `value`).
-template <class F>
-void forEachPatchValue(const foam::Dict& d, const PolyMesh& mesh, F&& f) {
+template <class F> void forEachPatchValue(const foam::Dict& d, const PolyMesh& mesh, F&& f) {
     const foam::Dict bf = d.subDict("boundaryField");
     for (const Patch& patch : mesh.patches()) {
         const foam::Dict pd = bf.subDict(patch.name);
@@ -107,7 +109,8 @@ VolField readVolField(const std::filesystem::path& file, const std::string& name
                                                isConstraintType(patch.type) ? "be '" + patch.type + "'"
                                                                             : "not be '" + type + "'"));
         if (type != "empty")
-            field.setCondition(i, boundaryConditions().create(type, pd.location("type"), mesh, i, nComponents, pd));
+            field.setCondition(
+                i, boundaryConditions().create(type, pd.location("type"), mesh, i, nComponents, pd));
     }
     d.checkAllRead();
     field.updateBoundary(0.0);
@@ -150,7 +153,8 @@ void writeCellField(const PolyMesh& mesh, const std::string& name, const Eigen::
                     const foam::Dimensions& dimensions, const std::filesystem::path& file,
                     const std::string& location, const Eigen::MatrixXd* boundaryValues) {
     foam::Writer w;
-    w.header({.className = fieldClass(static_cast<int>(values.cols())), .location = location, .object = name});
+    w.header(
+        {.className = fieldClass(static_cast<int>(values.cols())), .location = location, .object = name});
     w.dimensions("dimensions", dimensions);
     writeValues(w, "internalField", values);
     w.beginDict("boundaryField");
@@ -171,8 +175,8 @@ void writeCellField(const PolyMesh& mesh, const std::string& name, const Eigen::
     w.writeFile(file);
 }
 
-Eigen::MatrixXd readCellField(const std::filesystem::path& file, const std::string& name, const PolyMesh& mesh,
-                              int nComponents, const foam::Dimensions& dimensions) {
+Eigen::MatrixXd readCellField(const std::filesystem::path& file, const std::string& name,
+                              const PolyMesh& mesh, int nComponents, const foam::Dimensions& dimensions) {
     const foam::Dict d = foam::Dict::readFile(file);
     checkHeader(d, name, nComponents);
     checkDimensions(d, name, dimensions);
@@ -194,7 +198,8 @@ CellAndBoundaryValues readCellFieldWithBoundary(const std::filesystem::path& fil
         const Label row = patch.start - mesh.nInternalFaces();
         if (nComponents == 1) {
             const std::vector<Scalar> v = pd.scalarField("value", patch.size);
-            out.boundary.col(0).segment(row, patch.size) = Eigen::Map<const Eigen::VectorXd>(v.data(), patch.size);
+            out.boundary.col(0).segment(row, patch.size) =
+                Eigen::Map<const Eigen::VectorXd>(v.data(), patch.size);
         } else {
             const std::vector<Vector> v = pd.vectorField("value", patch.size);
             for (Label i = 0; i < patch.size; ++i)

@@ -31,8 +31,8 @@ void writeCellField(const PolyMesh& mesh, const std::string& name, const Eigen::
                     const foam::Dimensions& dimensions, const std::filesystem::path& file,
                     const std::string& location, const Eigen::MatrixXd* boundaryValues = nullptr);
 /// Reads what writeCellField wrote (internalField only), checking the header and dimensions as readVolField.
-Eigen::MatrixXd readCellField(const std::filesystem::path& file, const std::string& name, const PolyMesh& mesh,
-                              int nComponents, const foam::Dimensions& dimensions);
+Eigen::MatrixXd readCellField(const std::filesystem::path& file, const std::string& name,
+                              const PolyMesh& mesh, int nComponents, const foam::Dimensions& dimensions);
 /// The same with the patches' values (rows as VolField::boundary(); those of empty patches 0).
 struct CellAndBoundaryValues {
     Eigen::MatrixXd cells, boundary;

@@ -39,7 +39,8 @@ FluxReconstruction::FluxReconstruction(const FvGeometry& geo) : geo_(geo) {
             }
         const double scale = T[P].trace() / 3.0;
         if (!(std::abs(T[P].determinant()) > 1e-12 * scale * scale * scale))
-            throw Error(fmt::format("flux reconstruction: the faces of cell {} do not span the resolved directions", P));
+            throw Error(fmt::format(
+                "flux reconstruction: the faces of cell {} do not span the resolved directions", P));
         inverse_[P] = T[P].inverse();
         for (int d = 0; d < 3; ++d)
             if (!resolved[d])
@@ -55,10 +56,11 @@ void FluxReconstruction::reconstruct(const Eigen::VectorXd& faceFlux, CellGradie
     // not change when the face's orientation does.
     sums_.setZero(n, 3);
     double* sum[3] = {sums_.col(0).data(), sums_.col(1).data(), sums_.col(2).data()};
-    accumulateFaceSums<3>(mesh, {sum[0], sum[1], sum[2]}, {1.0, 1.0, 1.0}, [&](Label f, Label, Label, double* v) {
-        for (int d = 0; d < 3; ++d)
-            v[d] = unitNormals_[f][d] * faceFlux[f];
-    });
+    accumulateFaceSums<3>(mesh, {sum[0], sum[1], sum[2]}, {1.0, 1.0, 1.0},
+                          [&](Label f, Label, Label, double* v) {
+                              for (int d = 0; d < 3; ++d)
+                                  v[d] = unitNormals_[f][d] * faceFlux[f];
+                          });
     for (const auto& b : geo_.activeBoundaryFaces())
         for (int d = 0; d < 3; ++d)
             sum[d][own[b.face]] += unitNormals_[b.face][d] * faceFlux[b.face];

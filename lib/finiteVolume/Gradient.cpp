@@ -15,7 +15,8 @@ GradientScheme gradientSchemeFromName(const std::string& name) {
         return GradientScheme::leastSquares;
     if (name == "Gauss linear")
         return GradientScheme::gaussLinear;
-    throw InputError(fmt::format("unknown gradient scheme '{}'; valid choices are: leastSquares, Gauss linear", name));
+    throw InputError(
+        fmt::format("unknown gradient scheme '{}'; valid choices are: leastSquares, Gauss linear", name));
 }
 
 namespace {
@@ -82,8 +83,8 @@ void gatherForWidth(const FvGeometry& geo, const Eigen::MatrixXd& phi, const boo
 }
 
 template <int NC>
-void gatherLeastSquares(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool* resolved, const int* dirs,
-                        int nd, const Label* cells, Label count, double* g) {
+void gatherLeastSquares(const FvGeometry& geo, const Eigen::MatrixXd& phi, const bool* resolved,
+                        const int* dirs, int nd, const Label* cells, Label count, double* g) {
     if (nd == 1)
         gatherForWidth<NC, 1>(geo, phi, resolved, dirs, cells, count, g);
     else if (nd == 2)
@@ -192,8 +193,9 @@ BoundaryConsistentGradient::BoundaryConsistentGradient(const FvGeometry& geo, co
         const Vector r = mesh.faceCentres()[f] - mesh.cellCentres()[P];
         if (t.squaredNorm() <= 1e-24 * r.squaredNorm())
             continue; // centre on the normal: extrapolation is plain copying
-        const Vector eAll = scheme == GradientScheme::leastSquares ? geo.lsBoundary()[i]
-                                                                   : Vector(mesh.faceAreas()[f] / mesh.cellVolumes()[P]);
+        const Vector eAll = scheme == GradientScheme::leastSquares
+                                ? geo.lsBoundary()[i]
+                                : Vector(mesh.faceAreas()[f] / mesh.cellVolumes()[P]);
         const Vector e = eAll.cwiseProduct(resolved);
         const Label local = f - bc->patch().start;
         for (int c = 0; c < nc; ++c) {
@@ -265,7 +267,8 @@ void BoundaryConsistentGradient::evaluateRows(VolField& field, CellGradients& gr
     if (scheme_ != GradientScheme::leastSquares || grad.rows() != geo_.nCells())
         return evaluate(field, grad);
     field.evaluateBoundary();
-    leastSquaresRows(geo_, field, rows.cells.data(), static_cast<Label>(rows.cells.size()), &rows.faces, grad);
+    leastSquaresRows(geo_, field, rows.cells.data(), static_cast<Label>(rows.cells.size()), &rows.faces,
+                     grad);
     if (cells_.empty())
         return;
     correct(grad, &rows.corrected);

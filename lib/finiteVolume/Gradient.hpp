@@ -1,5 +1,6 @@
 #pragma once
-// Cell gradients of a field with nc components (fields/VolField.hpp: CellGradients).  Least squares (exact for linear fields on any mesh) or Gauss linear.
+// Cell gradients of a field with nc components (fields/VolField.hpp: CellGradients).  Least squares (exact
+// for linear fields on any mesh) or Gauss linear.
 #include <string>
 #include <vector>
 
@@ -24,7 +25,8 @@ void cellGradient(const FvGeometry& geo, const VolField& field, GradientScheme s
 /// an O(h) error in u_b over a distance O(h): an O(1) error in ∇u_P on these cells, which makes the
 /// solution first order next to zero-gradient patches of triangle/prism meshes.  With the face's
 /// coefficient e_b in the gradient (least squares: M_P⁻¹ d/|d|²; Gauss: S/V) both hold at once:
-///     ∇u_P = g_P + Σ_b (1 − w_b) e_b (t_b·∇u_P)   ⇒   ∇u_P = A_P g_P,   A_P = (I − Σ_b (1 − w_b) e_b t_bᵀ)⁻¹,
+///     ∇u_P = g_P + Σ_b (1 − w_b) e_b (t_b·∇u_P)   ⇒   ∇u_P = A_P g_P,   A_P = (I − Σ_b (1 − w_b) e_b
+///     t_bᵀ)⁻¹,
 /// where g is the gradient with u_b = w u_ref + (1 − w) u_P.  A_P depends only on the mesh and the
 /// conditions' weights (fixed for a run), so it is computed once, per boundary cell and component.
 /// A linear field whose normal derivative is zero on the extrapolated faces is then reproduced
@@ -42,8 +44,9 @@ public:
 
     /// The gradient rows that the values on some patches enter: those of the patches' owner cells.
     struct Rows {
-        std::vector<Label> cells;           // ascending
-        std::vector<std::size_t> faces;     // their active boundary faces (activeBoundaryFaces() indices), ascending
+        std::vector<Label> cells; // ascending
+        std::vector<std::size_t>
+            faces; // their active boundary faces (activeBoundaryFaces() indices), ascending
         std::vector<std::size_t> corrected; // the corrected cells among them (indices into cells_)
     };
     Rows rowsOf(const std::vector<Label>& patches) const;

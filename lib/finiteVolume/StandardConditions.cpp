@@ -14,8 +14,8 @@ FixedValueCondition::FixedValueCondition(const PolyMesh& mesh, Label patch, cons
     else if (values.rows() == size())
         ref_ = values;
     else
-        throw InputError(fmt::format("patch '{}': {} values given for {} faces", this->patch().name, values.rows(),
-                                     size()));
+        throw InputError(fmt::format("patch '{}': {} values given for {} faces", this->patch().name,
+                                     values.rows(), size()));
 }
 
 NoSlipCondition::NoSlipCondition(const PolyMesh& mesh, Label patch) : BoundaryCondition(mesh, patch, 3) {
@@ -70,7 +70,9 @@ void ParabolicInletCondition::makeProfile(const Vector* direction) {
     update(0.0);
 }
 
-void ParabolicInletCondition::update(double time) { ref_ = Um_.function->value(time)[0] * unitProfile_; }
+void ParabolicInletCondition::update(double time) {
+    ref_ = Um_.function->value(time)[0] * unitProfile_;
+}
 
 std::vector<std::pair<std::string, std::string>> ParabolicInletCondition::entries() const {
     std::vector<std::pair<std::string, std::string>> e = Um_.entries;
@@ -101,10 +103,11 @@ SymmetryCondition::SymmetryCondition(const PolyMesh& mesh, Label patch, int nCom
         for (int d = 0; d < 3; ++d) {
             const double n2 = n[d] * n[d];
             if (n2 > 1e-12 && n2 < 1.0 - 1e-12)
-                throw InputError(fmt::format("symmetry patch '{}': face {} is not aligned with a coordinate "
-                                             "plane (normal ({:g} {:g} {:g})); only aligned symmetry planes are "
-                                             "supported",
-                                             p.name, p.start + i, n.x(), n.y(), n.z()));
+                throw InputError(
+                    fmt::format("symmetry patch '{}': face {} is not aligned with a coordinate "
+                                "plane (normal ({:g} {:g} {:g})); only aligned symmetry planes are "
+                                "supported",
+                                p.name, p.start + i, n.x(), n.y(), n.z()));
             weight_(i, d) = n2 > 0.5 ? 1.0 : 0.0; // normal component fixed at 0
         }
     }

@@ -40,7 +40,8 @@ public:
     /// and points along `direction` (default: into the domain, normal to the patch).
     ParabolicInletCondition(const PolyMesh& mesh, Label patch, double Um, const Vector* direction = nullptr);
     /// The same with a centre-line speed that varies in time (set by update()).
-    ParabolicInletCondition(const PolyMesh& mesh, Label patch, TimeFunctionEntry Um, const Vector* direction = nullptr);
+    ParabolicInletCondition(const PolyMesh& mesh, Label patch, TimeFunctionEntry Um,
+                            const Vector* direction = nullptr);
     std::string type() const override { return "parabolicInlet"; }
     void update(double time) override;
     std::vector<std::pair<std::string, std::string>> entries() const override;

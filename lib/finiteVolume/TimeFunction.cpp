@@ -22,8 +22,9 @@ Value readValue(foam::TokenReader& r, int nComponents) {
 Value finiteValue(foam::TokenReader& r, int nComponents) {
     const Value v = readValue(r, nComponents);
     if (!v.allFinite())
-        throw r.error(nComponents == 1 ? fmt::format("expected a finite number, found {}", v[0])
-                                       : fmt::format("expected a finite vector, found ({} {} {})", v[0], v[1], v[2]));
+        throw r.error(nComponents == 1
+                          ? fmt::format("expected a finite number, found {}", v[0])
+                          : fmt::format("expected a finite vector, found ({} {} {})", v[0], v[1], v[2]));
     return v;
 }
 
@@ -44,8 +45,7 @@ const foam::Dict& requireCoeffs(const foam::Dict* coeffs, foam::TokenReader& r, 
 }
 
 /// A list of pairs `((a b) (a b) ...)`, at least one; readPair reads the inside of each.
-template <class ReadPair>
-void readPairs(foam::TokenReader& r, const char* whenEmpty, ReadPair&& readPair) {
+template <class ReadPair> void readPairs(foam::TokenReader& r, const char* whenEmpty, ReadPair&& readPair) {
     r.expectPunct('(');
     bool any = false;
     while (!r.peek().isPunct(')')) {
@@ -135,7 +135,8 @@ public:
     }
     Value value(double t) const override {
         const double phase = frequency_ * (t - t0_);
-        const double wave = square_ ? (phase - std::floor(phase) < markShare_ ? 1.0 : -1.0) : std::sin(2.0 * M_PI * phase);
+        const double wave =
+            square_ ? (phase - std::floor(phase) < markShare_ ? 1.0 : -1.0) : std::sin(2.0 * M_PI * phase);
         return amplitude_ * wave * scale_ + level_;
     }
 

@@ -45,5 +45,4 @@ double CaseDirectory::latestTime() const {
     return t.back();
 }
 
-
 } // namespace dfdrl

@@ -32,5 +32,4 @@ private:
     std::filesystem::path root_;
 };
 
-
 } // namespace dfdrl

@@ -16,18 +16,24 @@ namespace {
 
 std::string typeName(const YAML::Node& n) {
     switch (n.Type()) {
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Scalar: return "a scalar";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "undefined";
+    case YAML::NodeType::Null:
+        return "null";
+    case YAML::NodeType::Scalar:
+        return "a scalar";
+    case YAML::NodeType::Sequence:
+        return "a list";
+    case YAML::NodeType::Map:
+        return "a mapping";
+    default:
+        return "undefined";
     }
 }
 
-int lineOf(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+int lineOf(const YAML::Node& n) {
+    return n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+}
 
-template <class T>
-T scalarAs(const YAML::Node& n, const SourceLocation& where, const char* expected) {
+template <class T> T scalarAs(const YAML::Node& n, const SourceLocation& where, const char* expected) {
     if (!n.IsScalar())
         throw InputError(where, fmt::format("expected {}, found {}", expected, typeName(n)));
     T value;
@@ -70,7 +76,8 @@ public:
         enter(mark, "an alias (*name)");
         for (const Frame& f : stack_)
             if (f.anchor == anchor) // the node would contain itself: every reader would recurse forever
-                throw InputError(SourceLocation{file_, mark.line + 1, path}, "an alias inside the node it names");
+                throw InputError(SourceLocation{file_, mark.line + 1, path},
+                                 "an alias inside the node it names");
         const auto it = anchorNodes_.find(anchor);
         count(mark, it == anchorNodes_.end() ? 1 : it->second);
     }
@@ -90,10 +97,10 @@ private:
         bool isMap = false;
         std::string path;
         YAML::anchor_t anchor = 0;
-        long nodes = 1;          // in this collection, aliases expanded
-        bool atKey = true;       // a mapping's next node is a key
-        std::string key;         // a mapping's current key
-        std::size_t index = 0;   // a list's next index
+        long nodes = 1;        // in this collection, aliases expanded
+        bool atKey = true;     // a mapping's next node is a key
+        std::string key;       // a mapping's current key
+        std::size_t index = 0; // a list's next index
         std::map<std::string, int> keyLines;
     };
 
@@ -122,8 +129,9 @@ private:
                                  what + " used as a key; keys must be words");
             const auto [it, isNew] = f.keyLines.emplace(*scalar, mark.line + 1);
             if (!isNew)
-                throw InputError(SourceLocation{file_, mark.line + 1, f.path.empty() ? *scalar : f.path + "." + *scalar},
-                                 fmt::format("key '{}' is given twice: at line {} and here", *scalar, it->second));
+                throw InputError(
+                    SourceLocation{file_, mark.line + 1, f.path.empty() ? *scalar : f.path + "." + *scalar},
+                    fmt::format("key '{}' is given twice: at line {} and here", *scalar, it->second));
             f.key = *scalar;
         }
         f.atKey = !f.atKey;
@@ -218,7 +226,9 @@ Dictionary Dictionary::readFile(const std::filesystem::path& file) {
     return fromString(ss.str(), file.string());
 }
 
-std::string Dictionary::fullKey(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+std::string Dictionary::fullKey(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+}
 
 bool Dictionary::has(const std::string& key) const {
     state_->known.insert(fullKey(key));
@@ -263,24 +273,19 @@ YAML::Node Dictionary::require(const std::string& key) const {
     return n;
 }
 
-template <>
-bool Dictionary::get<bool>(const std::string& key) const {
+template <> bool Dictionary::get<bool>(const std::string& key) const {
     return scalarAs<bool>(require(key), location(key), "true or false");
 }
-template <>
-int Dictionary::get<int>(const std::string& key) const {
+template <> int Dictionary::get<int>(const std::string& key) const {
     return scalarAs<int>(require(key), location(key), "an integer");
 }
-template <>
-long Dictionary::get<long>(const std::string& key) const {
+template <> long Dictionary::get<long>(const std::string& key) const {
     return scalarAs<long>(require(key), location(key), "an integer");
 }
-template <>
-double Dictionary::get<double>(const std::string& key) const {
+template <> double Dictionary::get<double>(const std::string& key) const {
     return scalarAs<double>(require(key), location(key), "a number");
 }
-template <>
-std::string Dictionary::get<std::string>(const std::string& key) const {
+template <> std::string Dictionary::get<std::string>(const std::string& key) const {
     return scalarAs<std::string>(require(key), location(key), "a word");
 }
 
@@ -299,27 +304,23 @@ static std::vector<T> sequenceAs(const YAML::Node& n, const SourceLocation& wher
     return out;
 }
 
-template <>
-Vector Dictionary::get<Vector>(const std::string& key) const {
+template <> Vector Dictionary::get<Vector>(const std::string& key) const {
     const std::vector<double> v = sequenceAs<double>(require(key), location(key), "numbers");
     if (v.size() != 2 && v.size() != 3)
-        throw InputError(location(key), fmt::format("expected a vector of 2 or 3 numbers, found {}", v.size()));
+        throw InputError(location(key),
+                         fmt::format("expected a vector of 2 or 3 numbers, found {}", v.size()));
     return Vector(v[0], v[1], v.size() == 3 ? v[2] : 0.0);
 }
-template <>
-std::vector<double> Dictionary::get<std::vector<double>>(const std::string& key) const {
+template <> std::vector<double> Dictionary::get<std::vector<double>>(const std::string& key) const {
     return sequenceAs<double>(require(key), location(key), "numbers");
 }
-template <>
-std::vector<int> Dictionary::get<std::vector<int>>(const std::string& key) const {
+template <> std::vector<int> Dictionary::get<std::vector<int>>(const std::string& key) const {
     return sequenceAs<int>(require(key), location(key), "integers");
 }
-template <>
-std::vector<std::string> Dictionary::get<std::vector<std::string>>(const std::string& key) const {
+template <> std::vector<std::string> Dictionary::get<std::vector<std::string>>(const std::string& key) const {
     return sequenceAs<std::string>(require(key), location(key), "words");
 }
-template <>
-std::vector<Vector> Dictionary::get<std::vector<Vector>>(const std::string& key) const {
+template <> std::vector<Vector> Dictionary::get<std::vector<Vector>>(const std::string& key) const {
     const YAML::Node n = require(key);
     if (!n.IsSequence())
         throw InputError(location(key), "expected a list of vectors, found " + typeName(n));
@@ -337,7 +338,8 @@ std::vector<Vector> Dictionary::get<std::vector<Vector>>(const std::string& key)
 double Dictionary::getInRange(const std::string& key, double lo, double hi) const {
     const double v = get<double>(key);
     if (!(v >= lo && v <= hi))
-        throw InputError(location(key), fmt::format("value {:g} is outside the allowed range [{:g}, {:g}]", v, lo, hi));
+        throw InputError(location(key),
+                         fmt::format("value {:g} is outside the allowed range [{:g}, {:g}]", v, lo, hi));
     return v;
 }
 
@@ -349,9 +351,10 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
     const std::string v = get<std::string>(key);
     if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
         const std::string close = closestMatch(v, choices);
-        throw InputError(location(key), fmt::format("unknown value '{}'{}; valid choices are: {}", v,
-                                                    close.empty() ? "" : fmt::format(" (did you mean '{}'?)", close),
-                                                    fmt::join(choices, ", ")));
+        throw InputError(location(key),
+                         fmt::format("unknown value '{}'{}; valid choices are: {}", v,
+                                     close.empty() ? "" : fmt::format(" (did you mean '{}'?)", close),
+                                     fmt::join(choices, ", ")));
     }
     return v;
 }
@@ -371,7 +374,8 @@ Dictionary Dictionary::subDict(const std::string& key) const {
     if (n.IsNull()) // "key:" with nothing under it is an empty dictionary
         return Dictionary(state_, YAML::Node(YAML::NodeType::Map), fullKey(key), keyLine(key));
     if (!n.IsMap())
-        throw InputError(location(key), "expected a dictionary of 'key: value' entries, found " + typeName(n));
+        throw InputError(location(key),
+                         "expected a dictionary of 'key: value' entries, found " + typeName(n));
     return Dictionary(state_, n, fullKey(key), keyLine(key));
 }
 

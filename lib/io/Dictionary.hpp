@@ -33,14 +33,12 @@ public:
     std::vector<std::string> keys() const;
 
     /// Required entry converted to T; a missing key or a wrong type is an InputError.
-    /// T: bool, int, long, double (finite: .nan and .inf are errors), std::string, Vector (2 or 3 numbers; z = 0 if 2),
-    /// std::vector<double|int|std::string|Vector>.
-    template <class T>
-    T get(const std::string& key) const;
+    /// T: bool, int, long, double (finite: .nan and .inf are errors), std::string, Vector (2 or 3 numbers; z
+    /// = 0 if 2), std::vector<double|int|std::string|Vector>.
+    template <class T> T get(const std::string& key) const;
 
     /// Optional entry: the default when absent (a present entry of the wrong type is still an error).
-    template <class T>
-    T getOr(const std::string& key, const T& fallback) const {
+    template <class T> T getOr(const std::string& key, const T& fallback) const {
         return has(key) ? get<T>(key) : fallback;
     }
 
@@ -49,8 +47,7 @@ public:
     double getInRangeOr(const std::string& key, double fallback, double lo, double hi) const;
 
     /// Optional whole number (int or long) of at least `minimum`; a smaller one is an InputError.
-    template <class T>
-    T getAtLeastOr(const std::string& key, T fallback, T minimum) const {
+    template <class T> T getAtLeastOr(const std::string& key, T fallback, T minimum) const {
         const T value = getOr<T>(key, fallback);
         if (value < minimum)
             throw error(key, fmt::format("must be at least {}, not {}", minimum, value));

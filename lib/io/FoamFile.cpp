@@ -30,7 +30,7 @@ struct Entry {
 struct DictData {
     std::string path; // key path
     std::shared_ptr<const Source> source;
-    int line = 0; // of the opening brace (1 for a file)
+    int line = 0;          // of the opening brace (1 for a file)
     std::size_t depth = 0; // of nesting in its file
     std::vector<Entry> entries;
     std::unordered_map<std::string, std::size_t> index;
@@ -97,9 +97,9 @@ void includeFile(const TokenView& directive, Lexer& lexer, const std::shared_ptr
         throw lexer.error(directive.line, fmt::format("{} needs a file name in quotes, found {}",
                                                       directive.text, name.describe()));
     if (includeDepth >= maxIncludeDepth)
-        throw IncludeError(lexer.error(
-            directive.line,
-            fmt::format("#include nested more than {} deep (an #include cycle?)", maxIncludeDepth)));
+        throw IncludeError(
+            lexer.error(directive.line, fmt::format("#include nested more than {} deep (an #include cycle?)",
+                                                    maxIncludeDepth)));
     const std::filesystem::path written = name.isString() ? unescape(name.text) : std::string(name.text);
     // a case is a folder that can be copied elsewhere: nothing outside it by an absolute path
     if (written.is_absolute())
@@ -122,9 +122,10 @@ void includeFile(const TokenView& directive, Lexer& lexer, const std::shared_ptr
     } catch (const InputError&) {
         // The message would quote the file's text, which may be anything (#include "../../etc/passwd"):
         // name the place only.
-        throw IncludeError(lexer.error(directive.line, fmt::format("{} \"{}\": the included file is not a valid "
-                                                      "dictionary (the error is at its line {})",
-                                                      directive.text, written.string(), inner.line())));
+        throw IncludeError(
+            lexer.error(directive.line, fmt::format("{} \"{}\": the included file is not a valid "
+                                                    "dictionary (the error is at its line {})",
+                                                    directive.text, written.string(), inner.line())));
     }
 }
 
@@ -176,8 +177,8 @@ void parseEntries(Lexer& lexer, const std::shared_ptr<const Source>& source, Dic
         if (first.isPunct('{')) {
             lexer.next();
             if (dict.depth >= maxNestingDepth)
-                throw lexer.error(first.line, fmt::format("dictionaries nested more than {} deep",
-                                                          maxNestingDepth));
+                throw lexer.error(first.line,
+                                  fmt::format("dictionaries nested more than {} deep", maxNestingDepth));
             e.dict = std::make_shared<DictData>();
             e.dict->depth = dict.depth + 1;
             e.dict->path = joinKey(dict.path, e.keyword);
@@ -347,7 +348,6 @@ ListFile readListFile(const std::filesystem::path& file) {
     }
     return ListFile{std::move(header), TokenReader(source, begin, source->text.size(), line, "")};
 }
-
 
 // --------------------------------------------------------------------------------------------- TokenReader
 
@@ -601,7 +601,8 @@ CompactLabelLists TokenReader::readLabelListList(const LabelRange& range, Label 
     const int openLine = t.line;
     if (n > 0) {
         lists.offsets.reserve(static_cast<std::size_t>(n) + 1);
-        lists.values.reserve(std::min<std::size_t>(4 * static_cast<std::size_t>(n), source_->text.size() / 2));
+        lists.values.reserve(
+            std::min<std::size_t>(4 * static_cast<std::size_t>(n), source_->text.size() / 2));
     }
     for (;;) {
         const TokenView p = lexer_.peek();

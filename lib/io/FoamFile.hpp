@@ -54,7 +54,7 @@ struct Header {
     std::string location{};  // e.g. "constant/polyMesh" or "0"
     std::string object{};    // the file's name
     std::string note{};      // polyMesh owner/neighbour: "nPoints:.. nCells:.. nFaces:.. nInternalFaces:.."
-    int line = 0;          // line of the `FoamFile` keyword
+    int line = 0;            // line of the `FoamFile` keyword
 };
 
 /// A list of label lists in compressed form: list i is values[offsets[i] .. offsets[i+1]).
@@ -205,7 +205,8 @@ private:
     const detail::Entry& requireEntry(std::string_view key) const;
     TokenReader valueReader(std::string_view key) const; // requires a value entry; marks it read
     /// The list under `key`, after an optional `List<type>` word, read by read(TokenReader&).
-    template <class T, class Read> std::vector<T> typedList(std::string_view key, std::string_view type, Read read) const;
+    template <class T, class Read>
+    std::vector<T> typedList(std::string_view key, std::string_view type, Read read) const;
     std::string fullKey(std::string_view key) const;
     // For Writer: access without marking entries read.
     Dict peekSubDict(std::string_view key) const;
@@ -222,7 +223,6 @@ struct ListFile {
 
 /// Reads a list file. Throws IOError if it cannot be read, InputError for a malformed or binary header.
 ListFile readListFile(const std::filesystem::path& file);
-
 
 /// Reads a whole file into a string; IOError if missing (mentioning a .gz sibling) or unreadable.
 std::string readTextFile(const std::filesystem::path& file);

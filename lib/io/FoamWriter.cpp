@@ -175,7 +175,8 @@ void Writer::uniformField(std::string_view key, const Vector& value) {
     out_ += ";\n";
 }
 
-template <class T> void Writer::nonuniformList(std::string_view key, std::string_view type, std::span<const T> values) {
+template <class T>
+void Writer::nonuniformList(std::string_view key, std::string_view type, std::span<const T> values) {
     keyword(key);
     fmt::format_to(std::back_inserter(out_), "nonuniform List<{}> ", type);
     if (values.size() <= inlineListMax) {
@@ -340,8 +341,8 @@ void Writer::endList() {
 
 void Writer::writeFile(const std::filesystem::path& file) const {
     if (level_ != 0)
-        throw Error(fmt::format("foam::Writer: writing {} with {} dictionaries or lists still open", file.string(),
-                                level_));
+        throw Error(fmt::format("foam::Writer: writing {} with {} dictionaries or lists still open",
+                                file.string(), level_));
     writeFileAtomically(file, out_);
 }
 

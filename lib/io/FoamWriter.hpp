@@ -35,8 +35,8 @@ public:
 
     // Entries of the current dictionary: `keyword<padding>value;`.  A keyword that is not a valid word (such
     // as the pattern "(inlet|outlet)") is written in quotes.
-    void entry(std::string_view key, std::string_view rawValue); // value written as given
-    void rawDict(std::string_view key, std::string_view rawBody);  // `key { ... }` with the braces given
+    void entry(std::string_view key, std::string_view rawValue);  // value written as given
+    void rawDict(std::string_view key, std::string_view rawBody); // `key { ... }` with the braces given
     void word(std::string_view key, std::string_view value);
     void text(std::string_view key, std::string_view value); // quoted
     void scalar(std::string_view key, Scalar value);
@@ -80,7 +80,8 @@ private:
     void append(Scalar x);
     void append(const Vector& v);
     /// `key nonuniform List<type> N ( ... );`, inline up to inlineListMax entries, else one per line.
-    template <class T> void nonuniformList(std::string_view key, std::string_view type, std::span<const T> values);
+    template <class T>
+    void nonuniformList(std::string_view key, std::string_view type, std::span<const T> values);
 
     int precision_;
     int level_ = 0;

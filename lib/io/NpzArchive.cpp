@@ -52,7 +52,8 @@ template <class T> void put(std::string& out, T value) {
 
 std::string npyBytes(const NpyArray& a) {
     if (static_cast<long>(a.values.size()) != a.size())
-        throw Error(fmt::format("npz: an array of shape with {} entries holds {} values", a.size(), a.values.size()));
+        throw Error(
+            fmt::format("npz: an array of shape with {} entries holds {} values", a.size(), a.values.size()));
     std::string shape;
     for (const long n : a.shape)
         shape += fmt::format("{}, ", n);
@@ -60,10 +61,10 @@ std::string npyBytes(const NpyArray& a) {
         shape.resize(shape.size() - 2); // "(3, 4)"; a 1-d shape keeps its comma: "(3,)"
     else if (!a.shape.empty())
         shape.resize(shape.size() - 1);
-    std::string header =
-        fmt::format("{{'descr': '{}', 'fortran_order': False, 'shape': ({}), }}", a.isFloat32 ? "<f4" : "<f8", shape);
-    const std::size_t unpadded = 10 + header.size() + 1;       // magic, version, length, header, '\n'
-    header.append((64 - unpadded % 64) % 64, ' ');             // the data starts 64-byte aligned
+    std::string header = fmt::format("{{'descr': '{}', 'fortran_order': False, 'shape': ({}), }}",
+                                     a.isFloat32 ? "<f4" : "<f8", shape);
+    const std::size_t unpadded = 10 + header.size() + 1; // magic, version, length, header, '\n'
+    header.append((64 - unpadded % 64) % 64, ' ');       // the data starts 64-byte aligned
     header += '\n';
     std::string out = "\x93NUMPY";
     out += '\x01';
@@ -115,8 +116,8 @@ NpyArray parseNpy(std::string_view bytes, const std::string& where) {
             a.shape.push_back(std::stol(n));
     const std::size_t width = a.isFloat32 ? 4 : 8, count = static_cast<std::size_t>(a.size());
     if (bytes.size() != 10u + headerLength + count * width)
-        throw fail(fmt::format("{} bytes of data for shape {} of {}-byte values", bytes.size() - 10 - headerLength,
-                               shape, width));
+        throw fail(fmt::format("{} bytes of data for shape {} of {}-byte values",
+                               bytes.size() - 10 - headerLength, shape, width));
     a.values.resize(count);
     const char* data = bytes.data() + 10 + headerLength;
     for (std::size_t k = 0; k < count; ++k) {
@@ -230,13 +231,14 @@ std::map<std::string, NpyArray> readNpz(const std::filesystem::path& file) {
         const std::string where = fmt::format("{} member {}", file.string(), member);
         if (method != 0)
             throw IOError(fmt::format("{}: compressed (method {}); write the archive with np.savez, not "
-                                      "np.savez_compressed", where, method));
+                                      "np.savez_compressed",
+                                      where, method));
         if (member.size() < 5 || member.substr(member.size() - 4) != ".npy")
             throw IOError(fmt::format("{}: not an .npy array", where));
         if (offset + 30u > bytes.size() || get<std::uint32_t>(bytes, offset) != localSignature)
             throw IOError(fmt::format("{}: a corrupted local header", where));
-        const std::size_t data = offset + 30u + get<std::uint16_t>(bytes, offset + 26) +
-                                 get<std::uint16_t>(bytes, offset + 28);
+        const std::size_t data =
+            offset + 30u + get<std::uint16_t>(bytes, offset + 26) + get<std::uint16_t>(bytes, offset + 28);
         if (data + size > bytes.size())
             throw IOError(fmt::format("{}: truncated", where));
         const std::string_view content(bytes.data() + data, size);

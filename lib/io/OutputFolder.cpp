@@ -28,7 +28,9 @@ bool isTimeName(const std::string& name) {
     return !name.empty() && ec == std::errc() && ptr == name.data() + name.size();
 }
 
-fs::path resolved(const fs::path& path) { return fs::weakly_canonical(fs::absolute(path)); }
+fs::path resolved(const fs::path& path) {
+    return fs::weakly_canonical(fs::absolute(path));
+}
 
 } // namespace
 
@@ -46,9 +48,10 @@ void replaceOutputFolder(const fs::path& dir, const std::string& program, const 
                                          dir.string()));
         const bool empty = fs::is_empty(dir);
         if (!empty && markerOwner(dir) != program)
-            throw InputError(fmt::format("{} '{}' exists and was not made by {} (it has no {} marker naming it): "
-                                         "refusing to delete it; choose another folder or remove it yourself",
-                                         option, dir.string(), program, outputFolderMarker));
+            throw InputError(
+                fmt::format("{} '{}' exists and was not made by {} (it has no {} marker naming it): "
+                            "refusing to delete it; choose another folder or remove it yourself",
+                            option, dir.string(), program, outputFolderMarker));
         if (!empty)
             fs::remove_all(dir);
     }
@@ -69,9 +72,10 @@ void checkOutputFolderPlace(const fs::path& dir, const fs::path& caseDir, const 
     const bool caseEntry = name == "system" || name == "constant" || isTimeName(name) || name.front() == '.';
     const bool foreignFolder = first != out && fs::is_directory(first) && markerOwner(first).empty();
     if (caseEntry || foreignFolder)
-        throw InputError(fmt::format("{} '{}' is or lies in '{}', which belongs to the case: choose a new folder "
-                                     "(e.g. {}/evaluation2) or one outside the case",
-                                     option, dir.string(), first.string(), caseDir.string()));
+        throw InputError(
+            fmt::format("{} '{}' is or lies in '{}', which belongs to the case: choose a new folder "
+                        "(e.g. {}/evaluation2) or one outside the case",
+                        option, dir.string(), first.string(), caseDir.string()));
 }
 
 } // namespace dfdrl

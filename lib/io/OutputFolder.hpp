@@ -14,7 +14,8 @@ extern const char* const outputFolderMarker;
 /// takes it as it is if it is an empty folder, or clears it if an earlier run of `program` made it.
 /// Anything else (a file, a folder with files and no marker of `program`) is an InputError that
 /// names `dir` and `option` (the command-line option or key that chose it).
-void replaceOutputFolder(const std::filesystem::path& dir, const std::string& program, const std::string& option);
+void replaceOutputFolder(const std::filesystem::path& dir, const std::string& program,
+                         const std::string& option);
 
 /// Refuses (InputError naming `option`) an output folder that is the case `caseDir`, contains it,
 /// or lies inside one of the case's own entries (settings, mesh, time folders, the outputs of other

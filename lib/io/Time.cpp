@@ -79,8 +79,8 @@ int wholeTimeSteps(double interval, double deltaT, const std::string& name, cons
     const double ratio = interval / deltaT;
     const long steps = std::lround(ratio);
     if (steps < 1 || std::abs(ratio - static_cast<double>(steps)) > 1e-6 * ratio)
-        throw InputError(where, fmt::format("{} {:g} is not a whole number of time steps of {:g}", name, interval,
-                                            deltaT));
+        throw InputError(where, fmt::format("{} {:g} is not a whole number of time steps of {:g}", name,
+                                            interval, deltaT));
     return static_cast<int>(steps);
 }
 

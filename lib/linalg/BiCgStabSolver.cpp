@@ -59,7 +59,8 @@ void BiCgStabSolver::setMatrix(const SparseMatrix& A) {
         values_[k] = inputValues[fromInput_[k]];
     for (int i = 0; i < n; ++i) {
         if (diagonal_[i] < 0 || values_[diagonal_[i]] == 0.0)
-            throw Error(fmt::format("biCGStab: the matrix has no diagonal entry in row {} (Jacobi needs one)", i));
+            throw Error(
+                fmt::format("biCGStab: the matrix has no diagonal entry in row {} (Jacobi needs one)", i));
         inverseDiagonal_[i] = 1.0 / values_[diagonal_[i]];
     }
 }
@@ -86,7 +87,7 @@ void BiCgStabSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Re
 // ω near zero) restarts with its current residual as r̂.
 template <int M>
 void BiCgStabSolver::solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X,
-                                 Eigen::Index first) {
+                                  Eigen::Index first) {
     using Scalars = std::array<double, M>;
     const int n = static_cast<int>(inverseDiagonal_.size());
     const std::size_t size = std::size_t(n) * M;
@@ -143,8 +144,9 @@ void BiCgStabSolver::solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Ei
             for (int c = 0; c < M; ++c)
                 if (active[c])
                     worst = std::max(worst, std::sqrt(rr[c] / initial[c]));
-            throw Error(fmt::format("biCGStab: no convergence to {:g} in {} iterations (relative residual {:g})",
-                                    settings_.tolerance, settings_.maxIterations, worst));
+            throw Error(
+                fmt::format("biCGStab: no convergence to {:g} in {} iterations (relative residual {:g})",
+                            settings_.tolerance, settings_.maxIterations, worst));
         }
         Scalars beta{};
         for (int c = 0; c < M; ++c) {

@@ -30,13 +30,14 @@ public:
 
 private:
     template <int M>
-    void solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X, Eigen::Index first);
+    void solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X,
+                      Eigen::Index first);
 
     LinearSolverSettings settings_;
     // A by rows: the solver reads a row's entries together (no scatter), from a column-major input.
     std::vector<int> rowStart_, columns_, fromInput_; // fromInput_[k]: the input's value index of entry k
     std::vector<int> diagonal_;                       // the entry of each row's diagonal (-1: none)
-    std::vector<int> inputOuter_, inputInner_;         // the input's pattern, to recognise it next time
+    std::vector<int> inputOuter_, inputInner_;        // the input's pattern, to recognise it next time
     std::vector<double> values_, inverseDiagonal_;
     std::vector<double> work_; // the iteration's vectors, interleaved
 };

@@ -26,7 +26,8 @@ struct TruncatedFactor {
 
 // Solves A x_k = b_k for K right-hand sides together (interleaved in y).
 template <int K>
-void solveTruncated(const TruncatedFactor& t, const double* const* b, double* const* x, std::vector<double>& y) {
+void solveTruncated(const TruncatedFactor& t, const double* const* b, double* const* x,
+                    std::vector<double>& y) {
     const int n = static_cast<int>(t.inverseD.size());
     y.resize(static_cast<std::size_t>(K) * n);
     for (int i = 0; i < n; ++i)
@@ -93,7 +94,8 @@ CholmodSolver::CholmodSolver(const LinearSolverSettings& settings) : impl_(std::
     c.nmethods = 1;
     impl_->ordering = settings.ordering;
     if (!(settings.dropTolerance >= 0.0))
-        throw InputError(fmt::format("cholmod: dropTolerance must not be negative (got {:g})", settings.dropTolerance));
+        throw InputError(
+            fmt::format("cholmod: dropTolerance must not be negative (got {:g})", settings.dropTolerance));
     impl_->dropTolerance = settings.dropTolerance;
     if (settings.ordering == "amd")
         c.method[0].ordering = CHOLMOD_AMD;
@@ -102,8 +104,8 @@ CholmodSolver::CholmodSolver(const LinearSolverSettings& settings) : impl_(std::
     else if (settings.ordering == "natural")
         c.method[0].ordering = CHOLMOD_NATURAL;
     else
-        throw InputError(fmt::format("cholmod: unknown ordering '{}'; valid choices are: amd, natural, nesdis",
-                                     settings.ordering));
+        throw InputError(fmt::format(
+            "cholmod: unknown ordering '{}'; valid choices are: amd, natural, nesdis", settings.ordering));
     c.postorder = true;
 }
 
@@ -249,7 +251,8 @@ void CholmodSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref
 }
 
 double CholmodSolver::keptShare() const {
-    return impl_->nnzFactor > 0 ? static_cast<double>(impl_->nnzKept) / static_cast<double>(impl_->nnzFactor) : 1.0;
+    return impl_->nnzFactor > 0 ? static_cast<double>(impl_->nnzKept) / static_cast<double>(impl_->nnzFactor)
+                                : 1.0;
 }
 
 long CholmodSolver::factorNonZeros() const {
@@ -267,7 +270,8 @@ std::string CholmodSolver::description() const {
     if (impl_->truncated)
         return fmt::format("cholmod (simplicial LDLt, {} ordering, nnz(L) {}, {:.0f} % kept above {:g})",
                            impl_->ordering, factorNonZeros(), 100.0 * keptShare(), impl_->dropTolerance);
-    return fmt::format("cholmod (simplicial LDLt, {} ordering, nnz(L) {})", impl_->ordering, factorNonZeros());
+    return fmt::format("cholmod (simplicial LDLt, {} ordering, nnz(L) {})", impl_->ordering,
+                       factorNonZeros());
 }
 
 } // namespace dfdrl

@@ -16,14 +16,16 @@ void ConjugateGradientSolver::setMatrix(const SparseMatrix& A) {
         throw Error("conjugateGradient: preconditioner construction failed");
 }
 
-void ConjugateGradientSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) {
+void ConjugateGradientSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                    Eigen::Ref<Eigen::MatrixXd> X) {
     for (Eigen::Index j = 0; j < B.cols(); ++j) {
         // warm start from the previous solution held in X
         const Eigen::VectorXd guess = X.col(j);
         X.col(j) = cg_.solveWithGuess(B.col(j), guess);
         if (cg_.info() != Eigen::Success)
-            throw Error(fmt::format("conjugateGradient: no convergence to {:g} in {} iterations (residual {:g})",
-                                    settings_.tolerance, settings_.maxIterations, cg_.error()));
+            throw Error(
+                fmt::format("conjugateGradient: no convergence to {:g} in {} iterations (residual {:g})",
+                            settings_.tolerance, settings_.maxIterations, cg_.error()));
     }
 }
 

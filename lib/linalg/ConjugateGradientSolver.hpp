@@ -17,7 +17,8 @@ public:
 private:
     LinearSolverSettings settings_;
     SparseMatrix A_;
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg_;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>
+        cg_;
 };
 
 } // namespace dfdrl

@@ -53,7 +53,9 @@ PolyMesh buildBoxMesh(const BoxMeshSettings& s) {
 
     // Cells: per (i,j,k) one hex, or two prisms split along the (i,j)-(i+1,j+1) diagonal.
     const int perQuad = s.triangles ? 2 : 1;
-    auto cid = [&](int i, int j, int k, int t) { return static_cast<Label>(((k * ny + j) * nx + i) * perQuad + t); };
+    auto cid = [&](int i, int j, int k, int t) {
+        return static_cast<Label>(((k * ny + j) * nx + i) * perQuad + t);
+    };
     auto faceOrBoundary = [&](std::vector<Label> v, Label a, Label other, Label patch) {
         if (other >= 0)
             b.addInternalFace(v, a, other);
@@ -65,8 +67,8 @@ PolyMesh buildBoxMesh(const BoxMeshSettings& s) {
             for (int i = 0; i < nx; ++i) {
                 const Label p00 = pid(i, j, k), p10 = pid(i + 1, j, k), p11 = pid(i + 1, j + 1, k),
                             p01 = pid(i, j + 1, k);
-                const Label q00 = pid(i, j, k + 1), q10 = pid(i + 1, j, k + 1), q11 = pid(i + 1, j + 1, k + 1),
-                            q01 = pid(i, j + 1, k + 1);
+                const Label q00 = pid(i, j, k + 1), q10 = pid(i + 1, j, k + 1),
+                            q11 = pid(i + 1, j + 1, k + 1), q01 = pid(i, j + 1, k + 1);
                 // Cells touching each side of the quad: for prisms, t = 0 is the lower-right
                 // triangle (p00 p10 p11), t = 1 the upper-left one (p00 p11 p01).
                 const Label cBottom = cid(i, j, k, 0);
@@ -78,7 +80,8 @@ PolyMesh buildBoxMesh(const BoxMeshSettings& s) {
                 if (i == nx - 1)
                     b.addBoundaryFace({p10, p11, q11, q10}, cRight, 1);
                 // y- faces (bottom side)
-                faceOrBoundary({p00, p10, q10, q00}, cBottom, j > 0 ? cid(i, j - 1, k, s.triangles ? 1 : 0) : -1, 2);
+                faceOrBoundary({p00, p10, q10, q00}, cBottom,
+                               j > 0 ? cid(i, j - 1, k, s.triangles ? 1 : 0) : -1, 2);
                 if (j == ny - 1)
                     b.addBoundaryFace({p01, p11, q11, q01}, cTop, 3);
                 // z faces
@@ -86,16 +89,17 @@ PolyMesh buildBoxMesh(const BoxMeshSettings& s) {
                 if (s.triangles) {
                     b.addInternalFace({p00, p11, q11, q00}, cid(i, j, k, 0), cid(i, j, k, 1));
                     for (int t = 0; t < 2; ++t) {
-                        const std::vector<Label> lo = t == 0 ? std::vector<Label>{p00, p10, p11}
-                                                             : std::vector<Label>{p00, p11, p01};
-                        const std::vector<Label> hi = t == 0 ? std::vector<Label>{q00, q10, q11}
-                                                             : std::vector<Label>{q00, q11, q01};
+                        const std::vector<Label> lo =
+                            t == 0 ? std::vector<Label>{p00, p10, p11} : std::vector<Label>{p00, p11, p01};
+                        const std::vector<Label> hi =
+                            t == 0 ? std::vector<Label>{q00, q10, q11} : std::vector<Label>{q00, q11, q01};
                         faceOrBoundary(lo, cid(i, j, k, t), k > 0 ? cid(i, j, k - 1, t) : -1, backPatch);
                         if (k == nz - 1)
                             b.addBoundaryFace(hi, cid(i, j, k, t), frontPatch);
                     }
                 } else {
-                    faceOrBoundary({p00, p10, p11, p01}, cBottom, k > 0 ? cid(i, j, k - 1, 0) : -1, backPatch);
+                    faceOrBoundary({p00, p10, p11, p01}, cBottom, k > 0 ? cid(i, j, k - 1, 0) : -1,
+                                   backPatch);
                     if (k == nz - 1)
                         b.addBoundaryFace({q00, q10, q11, q01}, cBottom, frontPatch);
                 }

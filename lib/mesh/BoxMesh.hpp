@@ -18,10 +18,10 @@ struct BoxMeshSettings {
     Vector max{1, 1, 0.1};
     int nx = 10, ny = 10, nz = 1;
     bool twoD = true;
-    double distortion = 0.0;     // smooth interior displacement amplitude, as a fraction of the box size
+    double distortion = 0.0;       // smooth interior displacement amplitude, as a fraction of the box size
     bool randomDistortion = false; // displace each interior point at random instead (non-smooth mesh)
-    bool triangles = false;      // split each quad (in x-y) into two triangles
-    std::uint64_t seed = 1;      // for the displacement
+    bool triangles = false;        // split each quad (in x-y) into two triangles
+    std::uint64_t seed = 1;        // for the displacement
     std::string xPatchType = "patch", yPatchType = "patch", zPatchType = "patch";
 };
 

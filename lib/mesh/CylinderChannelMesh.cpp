@@ -627,9 +627,10 @@ void validate(const CylinderChannelSettings& s) {
             if (s.jets[m].name == j.name)
                 fail(fmt::format("{}: the name '{}' is used by jets[{}] too", key, j.name, m));
         if (!isWord(j.name))
-            fail(fmt::format("{}: the name '{}' must be a word (letters, digits and _, not starting with a digit): "
-                             "it becomes a patch name in the mesh files",
-                             key, j.name));
+            fail(fmt::format(
+                "{}: the name '{}' must be a word (letters, digits and _, not starting with a digit): "
+                "it becomes a patch name in the mesh files",
+                key, j.name));
         if (!(j.width > 0.0 && j.width < 180.0))
             fail(fmt::format("{} '{}': width = {:g}° must be in (0°, 180°)", key, j.name, j.width));
         if (!(j.width / s.cellsAcrossJet >= minJetFaceDegrees))

@@ -41,8 +41,8 @@ private:
     struct RawFace {
         std::vector<Label> vertices;
         Label cellA;
-        Label cellB;  // -1 on the boundary
-        Label patch;  // -1 for internal faces
+        Label cellB; // -1 on the boundary
+        Label patch; // -1 for internal faces
     };
     std::vector<Vector> points_;
     std::vector<PatchSpec> patches_;

@@ -30,7 +30,8 @@ void PolyMesh::checkTopology() const {
     if (static_cast<Label>(owner_.size()) != nF)
         throw MeshError(fmt::format("owner has {} entries but there are {} faces", owner_.size(), nF));
     if (static_cast<Label>(neighbour_.size()) > nF)
-        throw MeshError(fmt::format("neighbour has {} entries, more than the {} faces", neighbour_.size(), nF));
+        throw MeshError(
+            fmt::format("neighbour has {} entries, more than the {} faces", neighbour_.size(), nF));
     Label maxCell = -1;
     for (Label f = 0; f < nF; ++f) {
         if (owner_[f] < 0)
@@ -47,7 +48,8 @@ void PolyMesh::checkTopology() const {
         if (neighbour_[f] < 0)
             throw MeshError(fmt::format("internal face {}: neighbour cell {} is negative", f, neighbour_[f]));
         if (neighbour_[f] == owner_[f])
-            throw MeshError(fmt::format("internal face {}: owner and neighbour are both cell {}", f, owner_[f]));
+            throw MeshError(
+                fmt::format("internal face {}: owner and neighbour are both cell {}", f, owner_[f]));
         maxCell = std::max(maxCell, neighbour_[f]);
     }
     const_cast<PolyMesh*>(this)->nCells_ = maxCell + 1;
@@ -55,16 +57,16 @@ void PolyMesh::checkTopology() const {
     Label expectedStart = nInternalFaces();
     for (const Patch& p : patches_) {
         if (p.start != expectedStart)
-            throw MeshError(fmt::format("patch '{}': startFace {} but the previous patch ends at face {}", p.name,
-                                        p.start, expectedStart));
+            throw MeshError(fmt::format("patch '{}': startFace {} but the previous patch ends at face {}",
+                                        p.name, p.start, expectedStart));
         if (p.size < 0 || p.end() > nF)
-            throw MeshError(fmt::format("patch '{}': faces {}..{} are beyond the {} faces of the mesh", p.name,
-                                        p.start, p.end() - 1, nF));
+            throw MeshError(fmt::format("patch '{}': faces {}..{} are beyond the {} faces of the mesh",
+                                        p.name, p.start, p.end() - 1, nF));
         expectedStart = p.end();
     }
     if (expectedStart != nF)
-        throw MeshError(fmt::format("faces {}..{} belong to no patch (boundary faces start at {})", expectedStart,
-                                    nF - 1, nInternalFaces()));
+        throw MeshError(fmt::format("faces {}..{} belong to no patch (boundary faces start at {})",
+                                    expectedStart, nF - 1, nInternalFaces()));
     // every cell must have at least 4 faces for a closed polyhedron
     std::vector<int> nCellFaces(nCells_, 0);
     for (Label f = 0; f < nF; ++f)
@@ -161,8 +163,8 @@ void PolyMesh::checkGeometry() const {
     }
     for (Label c = 0; c < nCells_; ++c)
         if (sumS[c].norm() > 1e-6 * sumMag[c])
-            throw MeshError(fmt::format("cell {} is not closed: its face area vectors sum to {:g} (relative)", c,
-                                        sumS[c].norm() / sumMag[c]));
+            throw MeshError(fmt::format("cell {} is not closed: its face area vectors sum to {:g} (relative)",
+                                        c, sumS[c].norm() / sumMag[c]));
     // orientation: internal faces point from owner to neighbour
     for (Label f = 0; f < nInternalFaces(); ++f) {
         const Vector d = cellCentres_[neighbour_[f]] - cellCentres_[owner_[f]];

@@ -16,9 +16,9 @@ namespace dfdrl {
 
 struct Patch {
     std::string name;
-    std::string type;       // polyMesh patch type: patch, wall, empty, symmetryPlane, symmetry, ...
-    Label start = 0;        // first face
-    Label size = 0;         // number of faces
+    std::string type; // polyMesh patch type: patch, wall, empty, symmetryPlane, symmetry, ...
+    Label start = 0;  // first face
+    Label size = 0;   // number of faces
     std::vector<std::string> inGroups;
 
     Label end() const { return start + size; }
@@ -37,13 +37,15 @@ struct FaceList {
         vertices.insert(vertices.end(), face.begin(), face.end());
         offsets.push_back(static_cast<Label>(vertices.size()));
     }
-    void append(std::initializer_list<Label> face) { append(std::span<const Label>(face.begin(), face.size())); }
+    void append(std::initializer_list<Label> face) {
+        append(std::span<const Label>(face.begin(), face.size()));
+    }
 };
 
 class PolyMesh {
 public:
-    PolyMesh(std::vector<Vector> points, FaceList faces, std::vector<Label> owner, std::vector<Label> neighbour,
-             std::vector<Patch> patches);
+    PolyMesh(std::vector<Vector> points, FaceList faces, std::vector<Label> owner,
+             std::vector<Label> neighbour, std::vector<Patch> patches);
 
     // Topology
     Label nPoints() const { return static_cast<Label>(points_.size()); }

@@ -14,7 +14,9 @@ namespace {
 
 const std::vector<std::string> averagedFields{"U", "p"};
 
-const VolField& fieldOf(const FlowView& flow, const std::string& name) { return name == "U" ? flow.U : flow.p; }
+const VolField& fieldOf(const FlowView& flow, const std::string& name) {
+    return name == "U" ? flow.U : flow.p;
+}
 
 } // namespace
 
@@ -59,8 +61,8 @@ FieldAverage::FieldAverage(const std::string& name, const Dictionary& d, const F
             m.boundary = std::move(v.boundary);
             m.totalTime = stored->getInRange(f, 0.0, std::numeric_limits<double>::max());
         } else if (stored) {
-            log::warning("{}: {} holds no mean of {}; it is averaged from time {:g} on", name, state.string(), f,
-                         ctx.startTime);
+            log::warning("{}: {} holds no mean of {}; it is averaged from time {:g} on", name, state.string(),
+                         f, ctx.startTime);
         }
         means_.push_back(std::move(m));
     }
@@ -78,20 +80,22 @@ void FieldAverage::execute(const FlowView& flow) {
         const double w = dt / m.totalTime;
         m.cells += w * (x.cells() - m.cells);
         for (const auto& [row, size] : averagedRows_) // empty patches carry no values
-            m.boundary.middleRows(row, size) += w * (x.boundary().middleRows(row, size) - m.boundary.middleRows(row, size));
+            m.boundary.middleRows(row, size) +=
+                w * (x.boundary().middleRows(row, size) - m.boundary.middleRows(row, size));
     }
 }
 
 void FieldAverage::write(const std::filesystem::path& timeDir, const std::string& timeName) const {
-    std::string state = fmt::format("# fieldAverage {}: the time each mean of this folder averages over\ntotalTime:\n",
-                                    name());
+    std::string state = fmt::format(
+        "# fieldAverage {}: the time each mean of this folder averages over\ntotalTime:\n", name());
     bool any = false;
     for (const Mean& m : means_) {
         if (m.totalTime == 0.0) // nothing averaged yet (before timeStart): a restart starts afresh
             continue;
         writeCellField(mesh_, m.field + "Mean", m.cells, m.dimensions, timeDir / (m.field + "Mean"), timeName,
                        &m.boundary);
-        state += fmt::format("  {}: {}\n", m.field, m.totalTime); // shortest exact form: restarts continue bit for bit
+        state += fmt::format("  {}: {}\n", m.field,
+                             m.totalTime); // shortest exact form: restarts continue bit for bit
         any = true;
     }
     if (any)

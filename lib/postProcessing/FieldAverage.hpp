@@ -33,9 +33,9 @@ public:
     static void removeFrom(const std::filesystem::path& timeDir);
 
     struct Mean {
-        std::string field;                // U or p
-        Eigen::MatrixXd cells, boundary;  // as VolField's cells() and boundary()
-        double totalTime = 0.0;           // the time averaged over so far
+        std::string field;               // U or p
+        Eigen::MatrixXd cells, boundary; // as VolField's cells() and boundary()
+        double totalTime = 0.0;          // the time averaged over so far
         foam::Dimensions dimensions;
     };
     const std::vector<Mean>& means() const { return means_; }

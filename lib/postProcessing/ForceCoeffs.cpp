@@ -103,8 +103,8 @@ ForceCoeffs::ForceCoeffs(const std::string& name, const ForceCoeffsSettings& set
 
 void ForceCoeffs::execute(const FlowView& flow) {
     latest_ = computeForceCoefficients(flow, patchIds_, settings_);
-    std::vector<double> row{latest_.Cd,         latest_.Cl,        latest_.CdPressure,
-                            latest_.CdViscous,  latest_.ClPressure, latest_.ClViscous};
+    std::vector<double> row{latest_.Cd,        latest_.Cl,         latest_.CdPressure,
+                            latest_.CdViscous, latest_.ClPressure, latest_.ClViscous};
     for (const auto& [patch, c] : controlled_)
         row.push_back(c->report(settings_.magUInf, settings_.lRef).value);
     file_.writeRow(flow.time, row);

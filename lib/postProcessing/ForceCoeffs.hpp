@@ -50,7 +50,8 @@ ForceCoefficients computeForceCoefficients(const FlowView& flow, const std::vect
 
 class ForceCoeffs : public FunctionObject {
 public:
-    ForceCoeffs(const std::string& name, const ForceCoeffsSettings& settings, const FunctionObjectContext& ctx);
+    ForceCoeffs(const std::string& name, const ForceCoeffsSettings& settings,
+                const FunctionObjectContext& ctx);
     void execute(const FlowView& flow) override;
     /// The coefficients computed by the last execute().
     const ForceCoefficients& latest() const { return latest_; }

@@ -35,7 +35,8 @@ std::optional<double> parseNumber(const std::string& token) {
     double value = 0.0;
     const char* begin = token.data();
     const char* end = begin + token.size();
-    if (begin != end && *begin == '+') // from_chars rejects a leading '+', C's printf never writes one but people do
+    if (begin != end &&
+        *begin == '+') // from_chars rejects a leading '+', C's printf never writes one but people do
         ++begin;
     const auto [ptr, ec] = std::from_chars(begin, end, value);
     if (ec != std::errc() || ptr != end)
@@ -44,9 +45,15 @@ std::optional<double> parseNumber(const std::string& token) {
 }
 
 // Times that differ by less than this (relative) are the same time: the files store 10 significant digits.
-double timeTolerance(double t) { return 1e-9 * std::max(1.0, std::abs(t)); }
-bool sameOrLater(double t, double start) { return t >= start - timeTolerance(start); }
-bool sameOrEarlier(double t, double start) { return t <= start + timeTolerance(start); }
+double timeTolerance(double t) {
+    return 1e-9 * std::max(1.0, std::abs(t));
+}
+bool sameOrLater(double t, double start) {
+    return t >= start - timeTolerance(start);
+}
+bool sameOrEarlier(double t, double start) {
+    return t <= start + timeTolerance(start);
+}
 
 } // namespace
 
@@ -106,8 +113,8 @@ ForceHistory ForceHistory::readFile(const std::filesystem::path& file) {
         std::vector<double> row;
         std::string problem;
         if (tokens.size() != columns.size())
-            problem = fmt::format("the row has {} values but the header (line {}) names {} columns", tokens.size(),
-                                  lastCommentLine, columns.size());
+            problem = fmt::format("the row has {} values but the header (line {}) names {} columns",
+                                  tokens.size(), lastCommentLine, columns.size());
         for (std::size_t i = 0; problem.empty() && i < tokens.size(); ++i) {
             const std::optional<double> v = parseNumber(tokens[i]);
             if (!v)
@@ -116,7 +123,8 @@ ForceHistory ForceHistory::readFile(const std::filesystem::path& file) {
                 row.push_back(*v);
         }
         if (problem.empty() && !h.time_.empty() && !(row[*timeColumn] > h.time_.back()))
-            problem = fmt::format("time {} does not follow the previous row's {}", row[*timeColumn], h.time_.back());
+            problem = fmt::format("time {} does not follow the previous row's {}", row[*timeColumn],
+                                  h.time_.back());
         if (!problem.empty()) {
             if (lastLineUnterminated) {
                 log::warning("{}:{}: ignoring the incomplete last row ({})", fileName, lineNo, problem);
@@ -148,8 +156,8 @@ ForceHistory ForceHistory::readFile(const std::filesystem::path& file) {
     return h;
 }
 
-ForceHistory ForceHistory::readFunctionObject(const std::filesystem::path& caseRoot, const std::string& function,
-                                              const std::string& fileName) {
+ForceHistory ForceHistory::readFunctionObject(const std::filesystem::path& caseRoot,
+                                              const std::string& function, const std::string& fileName) {
     const std::filesystem::path dir = caseRoot / "postProcessing" / function;
     std::vector<std::pair<double, std::filesystem::path>> files;
     if (std::filesystem::is_directory(dir)) {

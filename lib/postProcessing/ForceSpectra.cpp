@@ -7,7 +7,8 @@ namespace dfdrl {
 ForceSpectra forceSpectra(const ForceHistory& history, const WelchSettings& welch) {
     history.requireColumns({"Cd", "Cl"});
     if (history.size() < 2)
-        throw InputError(fmt::format("{}: only {} sample(s) in the window", history.describeSources(), history.size()));
+        throw InputError(
+            fmt::format("{}: only {} sample(s) in the window", history.describeSources(), history.size()));
     const std::vector<double>& t = history.time();
     ForceSpectra s;
     s.dt = uniformInterval(t);
@@ -31,8 +32,8 @@ void writeForceSpectra(const std::filesystem::path& file, const ForceHistory& hi
     DatFile out(file,
                 {"Power spectral density of the force coefficients (Welch)",
                  fmt::format("source  : {}", history.describeSources()),
-                 fmt::format("time    : [{:.10g}, {:.10g}], {} samples, dt = {:.6g}{}", t.front(), t.back(), t.size(),
-                             s.dt, s.resampled ? " (resampled linearly)" : ""),
+                 fmt::format("time    : [{:.10g}, {:.10g}], {} samples, dt = {:.6g}{}", t.front(), t.back(),
+                             t.size(), s.dt, s.resampled ? " (resampled linearly)" : ""),
                  fmt::format("window  : Hann (periodic), segment {} samples = {:.6g}, overlap {}, "
                              "{} segments, mean removed per segment",
                              s.cl.segmentLength, s.cl.segmentLength * s.dt, welch.overlap, s.cl.nSegments),

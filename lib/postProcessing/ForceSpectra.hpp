@@ -11,15 +11,16 @@ namespace dfdrl {
 
 struct ForceSpectra {
     Spectrum cd, cl;
-    double dt = 0.0;         // of the samples transformed
-    bool resampled = false;  // the history's steps were not uniform
+    double dt = 0.0;        // of the samples transformed
+    bool resampled = false; // the history's steps were not uniform
 };
 
-/// The spectra of columns Cd and Cl of `history` (at least two samples; InputError naming its files otherwise).
+/// The spectra of columns Cd and Cl of `history` (at least two samples; InputError naming its files
+/// otherwise).
 ForceSpectra forceSpectra(const ForceHistory& history, const WelchSettings& welch);
 
 /// Writes psd.dat for `spectra` of `history`.
-void writeForceSpectra(const std::filesystem::path& file, const ForceHistory& history, const ForceSpectra& spectra,
-                       const WelchSettings& welch, double lRef, double UInf);
+void writeForceSpectra(const std::filesystem::path& file, const ForceHistory& history,
+                       const ForceSpectra& spectra, const WelchSettings& welch, double lRef, double UInf);
 
 } // namespace dfdrl

@@ -5,8 +5,8 @@
 
 namespace dfdrl {
 
-std::vector<double> upwardCrossings(const std::vector<double>& t, const std::vector<double>& signal, double level,
-                                    double fromTime) {
+std::vector<double> upwardCrossings(const std::vector<double>& t, const std::vector<double>& signal,
+                                    double level, double fromTime) {
     std::vector<double> crossings;
     for (std::size_t i = 1; i < t.size(); ++i) {
         if (t[i - 1] < fromTime)

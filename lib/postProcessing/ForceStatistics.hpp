@@ -22,8 +22,8 @@ inline constexpr double sheddingThreshold = 1e-3;
 
 /// Times at which `signal` crosses `level` upwards, at or after `fromTime` (linear interpolation
 /// between samples).
-std::vector<double> upwardCrossings(const std::vector<double>& t, const std::vector<double>& signal, double level,
-                                    double fromTime);
+std::vector<double> upwardCrossings(const std::vector<double>& t, const std::vector<double>& signal,
+                                    double level, double fromTime);
 
 /// Statistics of samples with times t (ascending), over the samples with t >= fromTime.
 ForceStatistics forceStatistics(const std::vector<double>& t, const std::vector<double>& Cd,

@@ -47,8 +47,9 @@ ForceSummary forceSummary(const ForceHistory& history, const ForceSummarySetting
         // Welch needs uniform samples; an adaptive time step is interpolated onto its mean step.
         double dt = uniformInterval(t);
         const Eigen::VectorXd cl =
-            dt > 0.0 ? Eigen::Map<const Eigen::VectorXd>(Cl.data(), static_cast<Eigen::Index>(Cl.size())).eval()
-                     : resampleUniform(t, Cl, dt = (t.back() - t.front()) / (t.size() - 1));
+            dt > 0.0
+                ? Eigen::Map<const Eigen::VectorXd>(Cl.data(), static_cast<Eigen::Index>(Cl.size())).eval()
+                : resampleUniform(t, Cl, dt = (t.back() - t.front()) / (t.size() - 1));
         const Spectrum psd = welchSpectrum(cl, dt, settings.welch);
         s.frequencyPsd = psd.peakFrequency();
         s.segmentDuration = psd.segmentDuration();
@@ -77,9 +78,10 @@ std::string ForceSummary::strouhalPsdCaveat() const {
         return fmt::format("the lift does not fluctuate (std Cl {:.2g}): no shedding, no St", stdCl);
     const double periodsInSegment = frequencyPsd * segmentDuration;
     if (periodsInSegment < minPsdPeriods)
-        return fmt::format("the PSD segment holds only {:.2g} periods of its peak, which sits in the lowest bins: "
-                           "St {:.4g} is unreliable (lengthen the segment or the window)",
-                           periodsInSegment, strouhalPsd);
+        return fmt::format(
+            "the PSD segment holds only {:.2g} periods of its peak, which sits in the lowest bins: "
+            "St {:.4g} is unreliable (lengthen the segment or the window)",
+            periodsInSegment, strouhalPsd);
     return "";
 }
 
@@ -131,16 +133,18 @@ std::map<std::string, double> readForceSummaryEntries(const std::filesystem::pat
         fields >> key >> value;
         const std::optional<double> number = parseNumber(value);
         if (key.empty() || !number)
-            throw InputError(fmt::format("{}:{}: expected 'key value', not '{}'", file.string(), lineNumber, line));
+            throw InputError(
+                fmt::format("{}:{}: expected 'key value', not '{}'", file.string(), lineNumber, line));
         entries[key] = *number;
     }
     return entries;
 }
 
-void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary, const std::string& sources,
-                       const ForceSummarySettings& settings, const std::string& baselineSource) {
-    std::string text = fmt::format("# Force summary\n# source  : {}\n# lRef    : {}\n# magUInf : {}\n", sources,
-                                   settings.lRef, settings.UInf);
+void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary,
+                       const std::string& sources, const ForceSummarySettings& settings,
+                       const std::string& baselineSource) {
+    std::string text = fmt::format("# Force summary\n# source  : {}\n# lRef    : {}\n# magUInf : {}\n",
+                                   sources, settings.lRef, settings.UInf);
     if (!baselineSource.empty())
         text += fmt::format("# baseline: {}\n", baselineSource);
     if (const std::string caveat = summary.strouhalPsdCaveat(); !caveat.empty())

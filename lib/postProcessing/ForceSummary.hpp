@@ -62,8 +62,9 @@ ForceSummary forceSummary(const ForceHistory& history, const ForceSummarySetting
 /// summary.dat: a commented header (sources, lRef, magUInf, baseline, the PSD caveat as a
 /// "# warning" line) and a "key value" line per entry, written atomically.  `baselineSource`
 /// empty: no baseline line.
-void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary, const std::string& sources,
-                       const ForceSummarySettings& settings, const std::string& baselineSource = "");
+void writeForceSummary(const std::filesystem::path& file, const ForceSummary& summary,
+                       const std::string& sources, const ForceSummarySettings& settings,
+                       const std::string& baselineSource = "");
 
 /// The "key value" lines of a summary.dat (or forceSummary.dat) that writeForceSummary wrote, by key.
 /// IOError naming the file if it cannot be read, InputError naming file:line for a value that is no number.

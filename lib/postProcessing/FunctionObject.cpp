@@ -32,18 +32,21 @@ void DatFile::writeRow(double time, const std::vector<double>& values) {
         out_ << '\t' << fmt::format("{:.10g}", v);
     out_ << '\n';
     out_.flush(); // a crash or a stop must not lose the rows already computed
-    if (!out_) // a full disk: stop the run rather than go on with a history that has gaps
+    if (!out_)    // a full disk: stop the run rather than go on with a history that has gaps
         throw IOError(systemError(path_, "write failed"));
 }
 
 void checkFunctionObjectName(const Dictionary& functions, const std::string& name) {
     const auto wordStart = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-    const bool word = !name.empty() && wordStart(name.front()) &&
-                      std::all_of(name.begin(), name.end(), [&](char c) { return wordStart(c) || c == '-' || c == '.'; });
+    const bool word =
+        !name.empty() && wordStart(name.front()) &&
+        std::all_of(name.begin(), name.end(), [&](char c) { return wordStart(c) || c == '-' || c == '.'; });
     if (!word)
-        throw functions.error(name, fmt::format("'{}' is not a valid function name: it names the folder "
-                                                "postProcessing/<name>, so use letters, digits, '_', '-' and '.', "
-                                                "starting with a letter, a digit or '_'", name));
+        throw functions.error(name,
+                              fmt::format("'{}' is not a valid function name: it names the folder "
+                                          "postProcessing/<name>, so use letters, digits, '_', '-' and '.', "
+                                          "starting with a letter, a digit or '_'",
+                                          name));
 }
 
 void registerStandardFunctionObjects(FunctionObjectRegistry& r) {

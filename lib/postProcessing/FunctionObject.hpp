@@ -58,7 +58,7 @@ struct FunctionObjectContext {
     std::filesystem::path outputDir; // postProcessing/<name>/<startTime>
     const PolyMesh& mesh;
     std::filesystem::path caseDir; // for settings under constant/
-    const VolField* U = nullptr;     // the velocity, whose conditions (e.g. jets) a function may report on
+    const VolField* U = nullptr;   // the velocity, whose conditions (e.g. jets) a function may report on
     std::filesystem::path startTimeDir{}; // the time folder the run starts from (what write() left there)
     double startTime = 0.0;
 };

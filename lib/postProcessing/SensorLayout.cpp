@@ -301,8 +301,7 @@ std::vector<std::pair<Label, std::size_t>> patchFaces(const PolyMesh& mesh, cons
                                          patch.name, patch.type, fmt::join(surfaces, ", ")));
         }
         if (patch.size == 0)
-            throw InputError(layout.patchesSource,
-                             fmt::format("the patch '{}' has no faces", patch.name));
+            throw InputError(layout.patchesSource, fmt::format("the patch '{}' has no faces", patch.name));
         for (Label f = patch.start; f < patch.end(); ++f)
             faces.emplace_back(f, k);
     }

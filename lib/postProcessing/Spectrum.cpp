@@ -25,9 +25,10 @@ std::size_t WelchSettings::segmentLength(std::size_t n, double dt) const {
                                      "({:.6g} time units): shorten the segment or lengthen the window",
                                      n, n * dt, N, N * dt));
     if (N < minSamples)
-        throw InputError(fmt::format("a segment of {} samples is too short for a spectrum (at least {}; the series "
-                                     "has {})",
-                                     N, minSamples, n));
+        throw InputError(
+            fmt::format("a segment of {} samples is too short for a spectrum (at least {}; the series "
+                        "has {})",
+                        N, minSamples, n));
     return N;
 }
 
@@ -108,7 +109,8 @@ Spectrum welchSpectrum(Eigen::Ref<const Eigen::VectorXd> x, double dt, const Wel
     spectrum.segmentStep = step;
     spectrum.nSegments = K;
     spectrum.samplesUsed = (K - 1) * step + N;
-    spectrum.meanSquare = x.head(static_cast<Eigen::Index>(spectrum.samplesUsed)).squaredNorm() / spectrum.samplesUsed;
+    spectrum.meanSquare =
+        x.head(static_cast<Eigen::Index>(spectrum.samplesUsed)).squaredNorm() / spectrum.samplesUsed;
     spectrum.frequency.resize(nBins);
     spectrum.density.resize(nBins);
     for (std::size_t k = 0; k < nBins; ++k) {
@@ -133,7 +135,8 @@ double uniformInterval(const std::vector<double>& t) {
 
 Eigen::VectorXd resampleUniform(const std::vector<double>& t, const std::vector<double>& x, double dt) {
     DFDRL_ASSERT(t.size() == x.size() && t.size() >= 2 && dt > 0.0);
-    const std::size_t n = static_cast<std::size_t>(std::floor((t.back() - t.front()) / dt * (1.0 + 1e-12))) + 1;
+    const std::size_t n =
+        static_cast<std::size_t>(std::floor((t.back() - t.front()) / dt * (1.0 + 1e-12))) + 1;
     Eigen::VectorXd y(static_cast<Eigen::Index>(n));
     std::size_t i = 0;
     for (std::size_t j = 0; j < n; ++j) {

@@ -73,6 +73,8 @@ double uniformInterval(const std::vector<double>& t);
 Eigen::VectorXd resampleUniform(const std::vector<double>& t, const std::vector<double>& x, double dt);
 
 /// Strouhal number St = f · lRef / U∞.
-inline double strouhalNumber(double frequency, double lRef, double UInf) { return frequency * lRef / UInf; }
+inline double strouhalNumber(double frequency, double lRef, double UInf) {
+    return frequency * lRef / UInf;
+}
 
 } // namespace dfdrl

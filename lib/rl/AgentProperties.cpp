@@ -17,7 +17,8 @@ namespace {
 /// Transitions of one sensor and one action that fit in the physical memory: a bound on bufferSize
 /// checked before the buffer is allocated.
 long maxBufferSize() {
-    const long bytesPerTransition = 4 * sizeof(Real) + sizeof(std::uint8_t) + sizeof(std::int32_t); // s a s' r, terminal, n
+    const long bytesPerTransition =
+        4 * sizeof(Real) + sizeof(std::uint8_t) + sizeof(std::int32_t); // s a s' r, terminal, n
     const long pages = sysconf(_SC_PHYS_PAGES);
     const long pageSize = sysconf(_SC_PAGE_SIZE);
     if (pages <= 0 || pageSize <= 0)
@@ -48,9 +49,10 @@ StateLifterSettings readLifter(const Dictionary& d, std::string& type) {
     s.standardisation = standardisationFromName(d.getChoiceOr(
         "standardisation", standardisationName(s.standardisation), {"none", "window", "running"}));
     if (s.standardisation == Standardisation::window && s.history < 2)
-        throw d.error("standardisation", fmt::format("window z-scores each sensor over the {} rows of the state: "
-                                                     "it needs a dynamicFeature state with history >= 2",
-                                                     s.history));
+        throw d.error("standardisation",
+                      fmt::format("window z-scores each sensor over the {} rows of the state: "
+                                  "it needs a dynamicFeature state with history >= 2",
+                                  s.history));
     return s;
 }
 
@@ -78,11 +80,13 @@ SacSettings readSac(const Dictionary& d) {
     s.batchSize = d.getOr<int>("batchSize", s.batchSize);
     s.bufferSize = d.getOr<long>("bufferSize", s.bufferSize);
     if (s.batchSize > s.bufferSize) // no batch could ever be drawn: a training without updates
-        throw d.error("batchSize", fmt::format("batchSize {} exceeds bufferSize {}", s.batchSize, s.bufferSize));
+        throw d.error("batchSize",
+                      fmt::format("batchSize {} exceeds bufferSize {}", s.batchSize, s.bufferSize));
     if (s.bufferSize > maxBufferSize())
-        throw d.error("bufferSize", fmt::format("bufferSize {} does not fit in this machine's memory (at most {} "
-                                                "transitions of the smallest size)",
-                                                s.bufferSize, maxBufferSize()));
+        throw d.error("bufferSize",
+                      fmt::format("bufferSize {} does not fit in this machine's memory (at most {} "
+                                  "transitions of the smallest size)",
+                                  s.bufferSize, maxBufferSize()));
     s.warmupSteps = d.getOr<long>("warmupSteps", s.warmupSteps);
     s.updatesPerStep = d.getOr<int>("updatesPerStep", s.updatesPerStep);
     s.nStep = d.getOr<int>("nStep", s.nStep);
@@ -144,8 +148,8 @@ std::optional<int> parseThreads(const std::string& word) {
     int n = 0;
     const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), n);
     if (error != std::errc() || end != word.data() + word.size() || n < 1 || n > WorkerPool::maxThreads)
-        throw std::invalid_argument(
-            fmt::format("expected auto or a whole number from 1 to {}, found '{}'", WorkerPool::maxThreads, word));
+        throw std::invalid_argument(fmt::format("expected auto or a whole number from 1 to {}, found '{}'",
+                                                WorkerPool::maxThreads, word));
     return n;
 }
 

@@ -88,7 +88,8 @@ struct AgentProperties {
 };
 
 /// The SAC updates' threads as `sac.threads` and `dfTrain -threads` give them: `auto` (nothing: one per core)
-/// or a whole number from 1 to WorkerPool::maxThreads; std::invalid_argument saying what was expected otherwise.
+/// or a whole number from 1 to WorkerPool::maxThreads; std::invalid_argument saying what was expected
+/// otherwise.
 std::optional<int> parseThreads(const std::string& word);
 
 /// The agents by the name `algorithm:` gives, each built from its settings in AgentProperties, for states and

@@ -34,10 +34,10 @@ public:
     /// One batch of samples and what their backward pass needs.
     class Workspace {
     public:
-        const Matrix& action() const { return action_; }      // a, actionSize x batch
+        const Matrix& action() const { return action_; }       // a, actionSize x batch
         const Matrix& preSquash() const { return preSquash_; } // u (a = tanh u), after sample()
-        const RowVector& logProb() const { return logProb_; } // log pi(a|s), 1 x batch
-        const RowVector& entropy() const { return entropy_; } // H before the squashing, by likelihood()
+        const RowVector& logProb() const { return logProb_; }  // log pi(a|s), 1 x batch
+        const RowVector& entropy() const { return entropy_; }  // H before the squashing, by likelihood()
         void setWorkers(WorkerPool* workers) { net_.setWorkers(workers); }
 
     private:

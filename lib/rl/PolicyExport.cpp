@@ -26,7 +26,9 @@ std::string numbers(const Eigen::VectorXd& v) {
 }
 } // namespace
 
-bool isExportedPolicy(const std::filesystem::path& file) { return file.extension() == ".json"; }
+bool isExportedPolicy(const std::filesystem::path& file) {
+    return file.extension() == ".json";
+}
 
 void exportPolicy(const Policy& policy, const std::filesystem::path& json) {
     const Mlp<Real>& net = policy.actor.network();
@@ -40,7 +42,8 @@ void exportPolicy(const Policy& policy, const std::filesystem::path& json) {
             for (Eigen::Index j = 0; j < W.cols(); ++j)
                 w.values.push_back(W(i, j));
         arrays[fmt::format("W{}", l)] = std::move(w);
-        arrays[fmt::format("b{}", l)] = NpyArray{{static_cast<long>(b.size())}, {b.data(), b.data() + b.size()}, true};
+        arrays[fmt::format("b{}", l)] =
+            NpyArray{{static_cast<long>(b.size())}, {b.data(), b.data() + b.size()}, true};
         names.push_back(fmt::format("\"W{}\", \"b{}\"", l, l));
     }
     std::filesystem::path weights = json;
@@ -77,10 +80,11 @@ void exportPolicy(const Policy& policy, const std::filesystem::path& json) {
   }}
 }}
 )json",
-        formatVersion, buildVersion(), weights.filename().string(), policy.observationSize(), policy.actionSize(),
-        fmt::join(net.layerSizes(), ", "), fmt::join(names, ", "), s.history, s.sensorScale, s.actionScale,
-        s.includeActions ? "true" : "false", standardisationName(s.standardisation), lifter.nReadings(),
-        numbers(lifter.mean()), numbers(lifter.sumOfSquaredDeviations()));
+        formatVersion, buildVersion(), weights.filename().string(), policy.observationSize(),
+        policy.actionSize(), fmt::join(net.layerSizes(), ", "), fmt::join(names, ", "), s.history,
+        s.sensorScale, s.actionScale, s.includeActions ? "true" : "false",
+        standardisationName(s.standardisation), lifter.nReadings(), numbers(lifter.mean()),
+        numbers(lifter.sumOfSquaredDeviations()));
     writeFileAtomically(json, text);
 }
 
@@ -90,7 +94,8 @@ Policy importPolicy(const std::filesystem::path& json) {
         throw d.error("format", "not an exported dfdrl policy (format: \"dfdrl policy\")");
     const int version = d.get<int>("version");
     if (version != formatVersion)
-        throw d.error("version", fmt::format("format version {} (this build reads {})", version, formatVersion));
+        throw d.error("version",
+                      fmt::format("format version {} (this build reads {})", version, formatVersion));
     d.ignore("build");
     const int nObs = atLeast<int>(d, "observationSize", 1), nAct = atLeast<int>(d, "actionSize", 1);
 
@@ -107,34 +112,41 @@ Policy importPolicy(const std::filesystem::path& json) {
     settings.sensorScale = st.get<double>("sensorScale");
     settings.actionScale = st.get<double>("actionScale");
     settings.includeActions = st.get<bool>("includeActions");
-    settings.standardisation = standardisationFromName(st.getChoice("standardisation", {"none", "window", "running"}));
+    settings.standardisation =
+        standardisationFromName(st.getChoice("standardisation", {"none", "window", "running"}));
     const long count = atLeast<long>(st, "count", 0L);
-    const std::vector<double> mean = st.get<std::vector<double>>("mean"), m2 = st.get<std::vector<double>>("m2");
+    const std::vector<double> mean = st.get<std::vector<double>>("mean"),
+                              m2 = st.get<std::vector<double>>("m2");
     const std::filesystem::path weights = json.parent_path() / d.get<std::string>("weights");
     d.checkAllRead();
     if (static_cast<int>(mean.size()) != nObs || static_cast<int>(m2.size()) != nObs)
-        throw st.error("mean", fmt::format("{} means and {} sums of squares for {} sensors", mean.size(), m2.size(), nObs));
-    StateLifter lifter = StateLifter::withStatistics(
-        nObs, nAct, settings, count, Eigen::Map<const Eigen::VectorXd>(mean.data(), nObs),
-        Eigen::Map<const Eigen::VectorXd>(m2.data(), nObs));
+        throw st.error("mean", fmt::format("{} means and {} sums of squares for {} sensors", mean.size(),
+                                           m2.size(), nObs));
+    StateLifter lifter = StateLifter::withStatistics(nObs, nAct, settings, count,
+                                                     Eigen::Map<const Eigen::VectorXd>(mean.data(), nObs),
+                                                     Eigen::Map<const Eigen::VectorXd>(m2.data(), nObs));
     if (layers.size() < 2 || layers.front() != lifter.stateSize() || layers.back() != 2 * nAct)
-        throw a.error("layers", fmt::format("layers [{}] do not fit a state of size {} ({}) and {} actions",
-                                            fmt::join(layers, ", "), lifter.stateSize(), lifter.describe(), nAct));
+        throw a.error("layers",
+                      fmt::format("layers [{}] do not fit a state of size {} ({}) and {} actions",
+                                  fmt::join(layers, ", "), lifter.stateSize(), lifter.describe(), nAct));
 
     const auto arrays = readNpz(weights);
     Rng unused(0); // every parameter is overwritten
-    GaussianActor<Real> actor(layers.front(), nAct, std::vector<int>(layers.begin() + 1, layers.end() - 1), unused);
+    GaussianActor<Real> actor(layers.front(), nAct, std::vector<int>(layers.begin() + 1, layers.end() - 1),
+                              unused);
     Mlp<Real>& net = actor.network();
     for (int l = 0; l < net.nLayers(); ++l) {
         auto take = [&](const std::string& name, long rows, long cols) -> const NpyArray& {
             const auto it = arrays.find(name);
             if (it == arrays.end())
-                throw IOError(fmt::format("{}: no array {} (the layers [{}] need W0, b0 … W{}, b{})", weights.string(),
-                                          name, fmt::join(layers, ", "), net.nLayers() - 1, net.nLayers() - 1));
+                throw IOError(fmt::format("{}: no array {} (the layers [{}] need W0, b0 … W{}, b{})",
+                                          weights.string(), name, fmt::join(layers, ", "), net.nLayers() - 1,
+                                          net.nLayers() - 1));
             const std::vector<long> expected = cols ? std::vector<long>{rows, cols} : std::vector<long>{rows};
             if (it->second.shape != expected)
-                throw IOError(fmt::format("{}: {} has shape ({}), the layers need ({})", weights.string(), name,
-                                          fmt::join(it->second.shape, ", "), fmt::join(expected, ", ")));
+                throw IOError(fmt::format("{}: {} has shape ({}), the layers need ({})", weights.string(),
+                                          name, fmt::join(it->second.shape, ", "),
+                                          fmt::join(expected, ", ")));
             return it->second;
         };
         auto W = net.weight(net.parameters(), l);

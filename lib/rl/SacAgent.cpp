@@ -84,21 +84,21 @@ std::optional<std::vector<double>> SacAgent::learn() {
 }
 
 const std::vector<std::string>& UpdateStats::names() {
-    static const std::vector<std::string> n{"criticLoss1", "criticLoss2",     "actorLoss",
-                                            "meanQ",       "alpha",           "entropy",
+    static const std::vector<std::string> n{"criticLoss1",     "criticLoss2",     "actorLoss",
+                                            "meanQ",           "alpha",           "entropy",
                                             "criticGradNorm1", "criticGradNorm2", "actorGradNorm"};
     return n;
 }
 
 std::vector<double> UpdateStats::values() const {
-    return {criticLoss[0], criticLoss[1],         actorLoss,           meanQ, alpha, entropy,
+    return {criticLoss[0],         criticLoss[1],         actorLoss,        meanQ, alpha, entropy,
             criticGradientNorm[0], criticGradientNorm[1], actorGradientNorm};
 }
 
 void SacAgent::setStateTransform(const StateTransform& t) {
     if (!t.identity() && (t.shift.size() != stateSize() || t.scale.size() != stateSize()))
-        throw Error(fmt::format("SAC agent: a state transform of size {} for states of size {}", t.shift.size(),
-                                stateSize()));
+        throw Error(fmt::format("SAC agent: a state transform of size {} for states of size {}",
+                                t.shift.size(), stateSize()));
     stateShift_ = t.shift.cast<Real>();
     stateScale_ = t.scale.cast<Real>();
 }

@@ -41,9 +41,9 @@ struct SacSettings {
     std::optional<double> targetEntropy; // Hbar; default -dim(A)
     int batchSize = 512;
     long bufferSize = 100000;
-    long warmupSteps = 1000; // environment steps with uniform random actions before learning starts
-    int updatesPerStep = 1;  // gradient steps per environment step
-    int nStep = 1;           // n-step returns
+    long warmupSteps = 1000;    // environment steps with uniform random actions before learning starts
+    int updatesPerStep = 1;     // gradient steps per environment step
+    int nStep = 1;              // n-step returns
     std::optional<int> threads; // for the updates' products; default std::thread::hardware_concurrency()
 
     /// threads, or its default (at least 1, at most WorkerPool::maxThreads).
@@ -118,7 +118,7 @@ private:
     VectorX<Real> logAlpha_; // one entry: Adam works on vectors
     ReplayBuffer buffer_;
     std::vector<NStepCollector> collectors_; // one per stream
-    VectorX<Real> stateShift_, stateScale_; // the state transform; empty = identity
+    VectorX<Real> stateShift_, stateScale_;  // the state transform; empty = identity
     // Reused every update.
     SacBatch<Real> batch_;
     MatrixX<Real> noise_;

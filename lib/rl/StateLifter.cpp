@@ -13,9 +13,12 @@ constexpr std::uint8_t codeNone = 0, codeLegacy = 1, codeRunning = 2, codeWindow
 
 std::uint8_t code(Standardisation s) {
     switch (s) {
-    case Standardisation::none: return codeNone;
-    case Standardisation::window: return codeWindow;
-    case Standardisation::running: return codeRunning;
+    case Standardisation::none:
+        return codeNone;
+    case Standardisation::window:
+        return codeWindow;
+    case Standardisation::running:
+        return codeRunning;
     }
     return codeNone;
 }
@@ -23,9 +26,12 @@ std::uint8_t code(Standardisation s) {
 
 std::string standardisationName(Standardisation s) {
     switch (s) {
-    case Standardisation::none: return "none";
-    case Standardisation::window: return "window";
-    case Standardisation::running: return "running";
+    case Standardisation::none:
+        return "none";
+    case Standardisation::window:
+        return "window";
+    case Standardisation::running:
+        return "running";
     }
     return "none";
 }
@@ -123,11 +129,12 @@ Eigen::VectorXd StateLifter::standardDeviation() const {
     return (m2_ / double(count_ - 1)).cwiseSqrt();
 }
 
-StateLifter StateLifter::withStatistics(int nSensors, int nActions, const StateLifterSettings& settings, long count,
-                                        const Eigen::VectorXd& mean, const Eigen::VectorXd& m2) {
+StateLifter StateLifter::withStatistics(int nSensors, int nActions, const StateLifterSettings& settings,
+                                        long count, const Eigen::VectorXd& mean, const Eigen::VectorXd& m2) {
     if (mean.size() != nSensors || m2.size() != nSensors || count < 0)
         throw InputError(fmt::format("state lifter statistics for {} sensors: {} means, {} sums of squares, "
-                                     "count {}", nSensors, mean.size(), m2.size(), count));
+                                     "count {}",
+                                     nSensors, mean.size(), m2.size(), count));
     StateLifter lifter(nSensors, nActions, settings);
     lifter.count_ = count;
     lifter.mean_ = mean;
@@ -221,8 +228,9 @@ StateLifter StateLifter::read(BinaryReader& in) {
                                                                : Standardisation::running;
     if (sensors < 1 || actions < 0 || settings.history < 1 ||
         (settings.standardisation == Standardisation::window && settings.history < 2))
-        in.fail(fmt::format("a state lifter with {} sensors, {} actions and {} history rows ({} standardisation)",
-                            sensors, actions, settings.history, standardisationName(settings.standardisation)));
+        in.fail(
+            fmt::format("a state lifter with {} sensors, {} actions and {} history rows ({} standardisation)",
+                        sensors, actions, settings.history, standardisationName(settings.standardisation)));
     StateLifter lifter(sensors, actions, settings);
     lifter.legacy_ = standardisation == codeLegacy;
     lifter.frozen_ = in.read<std::uint8_t>() != 0;
@@ -240,8 +248,9 @@ bool StateLifter::sameLayout(const StateLifter& other) const {
 }
 
 std::string StateLifter::describe() const {
-    return fmt::format("{} sensors, {} actions, {} history rows{}, {} standardisation, state size {}", nSensors(),
-                       nActions_, settings_.history, settings_.includeActions ? "" : " without action columns",
+    return fmt::format("{} sensors, {} actions, {} history rows{}, {} standardisation, state size {}",
+                       nSensors(), nActions_, settings_.history,
+                       settings_.includeActions ? "" : " without action columns",
                        standardisationName(settings_.standardisation), stateSize());
 }
 

@@ -43,10 +43,10 @@ struct StateTransform {
 };
 
 struct StateLifterSettings {
-    int history = 30;           // M, rows of the lifted state
-    double sensorScale = 1.0;   // alpha
-    double actionScale = 1.0;   // beta
-    bool includeActions = true; // the j action columns
+    int history = 30;                                           // M, rows of the lifted state
+    double sensorScale = 1.0;                                   // alpha
+    double actionScale = 1.0;                                   // beta
+    bool includeActions = true;                                 // the j action columns
     Standardisation standardisation = Standardisation::running; // z
 
     /// M = 1, no action columns: the state is the (standardised, scaled) current observation.
@@ -63,12 +63,13 @@ public:
     int stateSize() const { return settings_.history * nColumns(); }
     const StateLifterSettings& settings() const { return settings_; }
 
-    /// Several environments side by side: one history per stream, one set of statistics for all, so that every
-    /// environment's states are scaled alike.  Resets every history (they belong to episodes).
+    /// Several environments side by side: one history per stream, one set of statistics for all, so that
+    /// every environment's states are scaled alike.  Resets every history (they belong to episodes).
     void setStreams(int n);
     int nStreams() const { return static_cast<int>(histories_.size()); }
 
-    /// Starts an episode of `stream`: every row holds the first reading, the actions are zero.  Returns the state.
+    /// Starts an episode of `stream`: every row holds the first reading, the actions are zero.  Returns the
+    /// state.
     Eigen::VectorXd reset(const Eigen::Ref<const Eigen::VectorXd>& firstObservation, int stream = 0);
     /// Appends the observation that followed `lastAction` (agent side, in [-1, 1]); returns the state.
     Eigen::VectorXd push(const Eigen::Ref<const Eigen::VectorXd>& observation,
@@ -89,8 +90,8 @@ public:
     const Eigen::VectorXd& sumOfSquaredDeviations() const { return m2_; }
     /// A lifter with these statistics (nReadings(), mean(), sumOfSquaredDeviations() of another), e.g. one
     /// read back from an exported policy (rl/PolicyExport.hpp); InputError for sizes that do not fit.
-    static StateLifter withStatistics(int nSensors, int nActions, const StateLifterSettings& settings, long count,
-                                      const Eigen::VectorXd& mean, const Eigen::VectorXd& m2);
+    static StateLifter withStatistics(int nSensors, int nActions, const StateLifterSettings& settings,
+                                      long count, const Eigen::VectorXd& mean, const Eigen::VectorXd& m2);
 
     /// Settings, sizes and statistics; the history belongs to an episode and starts again at reset().
     void write(BinaryWriter& out) const;

@@ -107,7 +107,8 @@ void train(Agent& agent, const std::vector<Environment*>& envs, StateLifter& lif
                 stored[i] = next;
                 const bool ended = step.terminated || step.truncated;
                 if (i > 0 && ended != over)
-                    throw Error("training: environments side by side must end their episodes at the same step");
+                    throw Error(
+                        "training: environments side by side must end their episodes at the same step");
                 over = ended;
             }
         }

@@ -1,6 +1,7 @@
 #pragma once
 // The generic training loop of Algorithm 1, for any agent (rl/Agent.hpp), and a deterministic evaluation.
-// Everything it changes is passed in (agent, environments, lifter); it keeps no state of its own between calls:
+// Everything it changes is passed in (agent, environments, lifter); it keeps no state of its own between
+// calls:
 //   lifter.reset(env.reset(seed)); D = lifter.storedState()
 //   loop { a = agent.explore(lifter.state()); step = env.step(a); lifter.push(step.observation, a);
 //          D' = lifter.storedState(); agent.observe({D, a, r, D', ...});
@@ -31,18 +32,18 @@ struct TrainSettings {
 };
 
 struct EpisodeSummary {
-    long episode = 0;  // 0-based index
+    long episode = 0;    // 0-based index
     int environment = 0; // which of the environments ran it
-    long envSteps = 0; // agent's total after this episode
+    long envSteps = 0;   // agent's total after this episode
     int length = 0;
     double episodeReturn = 0.0;
     // Means over the episode's steps that updated the agent of what Agent::learn() returned, in the order of
     // Agent::diagnosticNames(); empty if none did.
     std::vector<double> updateMeans;
-    long updates = 0; // steps of this episode that updated the agent
+    long updates = 0;                     // steps of this episode that updated the agent
     void addStep(const StepResult& step); // return, length, info sums
     void addUpdate(const std::vector<double>& diagnostics);
-    void finish(); // sums -> means
+    void finish();                           // sums -> means
     std::map<std::string, double> infoMeans; // mean over the episode's steps of each StepResult::info entry
     // Wall time of the round this episode ran in: stepping the environments (side by side) and the
     // agent's work (acting, lifting, learning), both in seconds.
@@ -63,9 +64,9 @@ void train(Agent& agent, const std::vector<Environment*>& envs, StateLifter& lif
 void train(Agent& agent, Environment& env, StateLifter& lifter, const TrainSettings& settings,
            const EpisodeCallback& onEpisode = {});
 
-/// `nEpisodes` episodes with the deterministic action tanh(mu), the environment reset with deriveSeed(seed, k),
-/// and a frozen copy of the lifter (so that evaluation changes no statistics): episode k, return, length and
-/// info means of each (no updates, no times).
+/// `nEpisodes` episodes with the deterministic action tanh(mu), the environment reset with deriveSeed(seed,
+/// k), and a frozen copy of the lifter (so that evaluation changes no statistics): episode k, return, length
+/// and info means of each (no updates, no times).
 std::vector<EpisodeSummary> evaluateEpisodes(const GaussianActor<Real>& actor, Environment& env,
                                              const StateLifter& lifter, int nEpisodes, std::uint64_t seed);
 /// Their returns.

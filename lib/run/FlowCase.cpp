@@ -48,21 +48,24 @@ IncompressibleFlowSettings readFlowSettings(const CaseDirectory& cd) {
     s.pressureSolver = readLinearSolver(solvers.subDict("p"));
     s.velocitySolver = readLinearSolver(solvers.subDict("U"));
     const Dictionary projection = solution.subDict("projection");
-    s.nNonOrthogonalCorrectors = projection.getOr<int>("nNonOrthogonalCorrectors", s.nNonOrthogonalCorrectors);
+    s.nNonOrthogonalCorrectors =
+        projection.getOr<int>("nNonOrthogonalCorrectors", s.nNonOrthogonalCorrectors);
     s.fluxInterpolation =
         projection.getChoiceOr("fluxInterpolation", s.fluxInterpolation, {"consistent", "timeStepScaled"});
     if (s.fluxInterpolation != "consistent" && projection.has("rhieChowScale"))
-        throw projection.error("rhieChowScale", "scales the smoothing of `fluxInterpolation: consistent` only");
+        throw projection.error("rhieChowScale",
+                               "scales the smoothing of `fluxInterpolation: consistent` only");
     s.rhieChowScale = projection.getInRangeOr("rhieChowScale", s.rhieChowScale, 1e-300, 1e300);
     s.faceVelocity = projection.getChoiceOr("faceVelocity", s.faceVelocity, {"linear", "quadratic"});
-    s.semiImplicitConvection =
-        projection.getChoiceOr("convection", std::string("explicit"), {"explicit", "semiImplicit"}) == "semiImplicit";
+    s.semiImplicitConvection = projection.getChoiceOr("convection", std::string("explicit"),
+                                                      {"explicit", "semiImplicit"}) == "semiImplicit";
     if (s.semiImplicitConvection &&
         !linearSolvers().create(s.velocitySolver.solver, {}, s.velocitySolver)->acceptsNonSymmetric())
         throw solvers.subDict("U").error(
-            "solver", fmt::format("'{}' solves symmetric matrices only; `projection.convection: semiImplicit` makes "
-                                  "the velocity matrix non-symmetric (use biCGStab)",
-                                  s.velocitySolver.solver));
+            "solver",
+            fmt::format("'{}' solves symmetric matrices only; `projection.convection: semiImplicit` makes "
+                        "the velocity matrix non-symmetric (use biCGStab)",
+                        s.velocitySolver.solver));
     s.maxCourant = projection.getInRangeOr("maxCourant", s.maxCourant, 1e-300, 1e300);
     s.pRefCell = projection.getOr<int>("pRefCell", s.pRefCell);
     s.pRefValue = projection.getOr<double>("pRefValue", s.pRefValue);
@@ -95,9 +98,10 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
     VolField p = readVolField(timeDir / "p", "p", *mesh_, 1, kinematicPressureDimensions);
     flow_ = std::make_unique<IncompressibleFlow>(*mesh_, *time_, std::move(U), std::move(p), settings);
     if (options.requireOwnPlant)
-        checkStateBelongsToPlant(case_.root(),
-                                 options.plantReference.value_or(case_.root() / time_->timeName(case_.times().front())),
-                                 timeDir, *flow_);
+        checkStateBelongsToPlant(
+            case_.root(),
+            options.plantReference.value_or(case_.root() / time_->timeName(case_.times().front())), timeDir,
+            *flow_);
     time_->checkStepCount(startTime_);
     flow_->setTime(startTime_, time_->nearestIndex(startTime_));
     const bool hasPhi = std::filesystem::exists(timeDir / "phi");
@@ -105,20 +109,25 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
     // The earliest folder (0/) holds the initial U and p only; a later one is a written time, which
     // continues bit for bit only with the fluxes and the old convection term written beside them.
     if (startTime_ != case_.times().front() && !(hasPhi && hasConvectionFile))
-        log::warning("{} lacks {}: the run continues from it, but not bit for bit as the run that wrote it would "
-                     "have (the first step {})",
-                     timeDir.string(), hasPhi ? "convectionU_0" : hasConvectionFile ? "phi" : "phi and convectionU_0",
-                     hasPhi ? "starts the convection term afresh" : "recomputes the fluxes from U");
+        log::warning(
+            "{} lacks {}: the run continues from it, but not bit for bit as the run that wrote it would "
+            "have (the first step {})",
+            timeDir.string(),
+            hasPhi              ? "convectionU_0"
+            : hasConvectionFile ? "phi"
+                                : "phi and convectionU_0",
+            hasPhi ? "starts the convection term afresh" : "recomputes the fluxes from U");
     // convectionU_0 is C(uⁿ⁻¹) of explicit convection and E(φⁿ⁻¹, uⁿ⁻¹) of semi-implicit convection, which
     // writes phi_0 beside it: a folder of the other kind starts the convection term afresh.
     const bool semiImplicit = settings.semiImplicitConvection;
     const bool hasOldFlux = std::filesystem::exists(timeDir / "phi_0");
     const bool hasConvection = hasConvectionFile && hasOldFlux == semiImplicit;
     if (hasConvectionFile && hasOldFlux != semiImplicit)
-        log::warning("{} was written with {} convection and this run takes it {} (projection.convection): the "
-                     "first step starts the convection term afresh",
-                     timeDir.string(), hasOldFlux ? "semi-implicit" : "explicit",
-                     semiImplicit ? "semi-implicitly" : "explicitly");
+        log::warning(
+            "{} was written with {} convection and this run takes it {} (projection.convection): the "
+            "first step starts the convection term afresh",
+            timeDir.string(), hasOldFlux ? "semi-implicit" : "explicit",
+            semiImplicit ? "semi-implicitly" : "explicitly");
     if (hasPhi) {
         flow_->phi() = readFaceFlux(*mesh_, timeDir / "phi");
         if (hasConvection)
@@ -127,8 +136,8 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
         if (hasConvection && semiImplicit)
             flow_->setOldFlux(readFaceFlux(*mesh_, timeDir / "phi_0"));
         if (std::filesystem::exists(timeDir / "pressureIncrement"))
-            flow_->setPressureIncrement(readCellField(timeDir / "pressureIncrement", "pressureIncrement", *mesh_, 1,
-                                                      kinematicPressureDimensions));
+            flow_->setPressureIncrement(readCellField(timeDir / "pressureIncrement", "pressureIncrement",
+                                                      *mesh_, 1, kinematicPressureDimensions));
     } else {
         flow_->initialiseFluxes();
     }
@@ -145,8 +154,12 @@ FlowCase::FlowCase(const std::filesystem::path& dir, const FlowCaseOptions& opti
                 functions->ignore(name);
                 continue;
             }
-            FunctionObjectContext ctx{case_.postProcessing(name, startTime_), *mesh_, case_.root(), &flow_->U(),
-                                      timeDir, startTime_};
+            FunctionObjectContext ctx{case_.postProcessing(name, startTime_),
+                                      *mesh_,
+                                      case_.root(),
+                                      &flow_->U(),
+                                      timeDir,
+                                      startTime_};
             functions_.push_back(functionObjects().create(type, fd.location("type"), name, fd, ctx));
             if (auto* fc = dynamic_cast<ForceCoeffs*>(functions_.back().get()); fc && !forces_) {
                 forces_ = fc;
@@ -189,10 +202,11 @@ void FlowCase::warnAboutExplicitCourant() {
     if (courantWarned_ || flow_->settings().semiImplicitConvection || !(courant > explicitLimit))
         return;
     courantWarned_ = true;
-    log::warning("time {:g}: Courant number {:.3f} with explicit convection, which tends to diverge above about {:g}: "
-                 "reduce deltaT (system/controlDict) or set `projection.convection: semiImplicit` (system/fvSolution; "
-                 "docs/case-format.md)",
-                 time_->value(), courant, explicitLimit);
+    log::warning(
+        "time {:g}: Courant number {:.3f} with explicit convection, which tends to diverge above about {:g}: "
+        "reduce deltaT (system/controlDict) or set `projection.convection: semiImplicit` (system/fvSolution; "
+        "docs/case-format.md)",
+        time_->value(), courant, explicitLimit);
 }
 
 void FlowCase::writeTime() const {
@@ -204,14 +218,15 @@ void FlowCase::writeTime() const {
         writeVolField(flow_->U(), partial / "U", name);
         writeVolField(flow_->p(), partial / "p", name);
         writeFaceFlux(*mesh_, std::as_const(*flow_).phi(), partial / "phi", name);
-        writeCellField(*mesh_, "convectionU_0", flow_->oldConvection(), convectionDims, partial / "convectionU_0",
-                       name);
+        writeCellField(*mesh_, "convectionU_0", flow_->oldConvection(), convectionDims,
+                       partial / "convectionU_0", name);
         if (flow_->settings().semiImplicitConvection)
             writeFaceFlux(*mesh_, flow_->oldFlux(), partial / "phi_0", name, "phi_0");
         writePlantRecord(partial, *flow_);
-        if (flow_->hasPressureIncrement()) // the correctors' start, and the pressure the function objects read
-            writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(), kinematicPressureDimensions,
-                           partial / "pressureIncrement", name);
+        if (flow_
+                ->hasPressureIncrement()) // the correctors' start, and the pressure the function objects read
+            writeCellField(*mesh_, "pressureIncrement", flow_->pressureIncrement(),
+                           kinematicPressureDimensions, partial / "pressureIncrement", name);
         for (const auto& f : functions_)
             f->write(partial, name);
     } catch (const IOError&) { // a full disk: leave no half-written folder behind
@@ -234,18 +249,21 @@ std::vector<std::string> FlowCase::describe() const {
                                 startTime_, time_->endTime(), time_->deltaT(), time_->stepsToEnd(),
                                 time_->writeInterval()));
     lines.push_back(fmt::format("physics     : nu {:g}", s.nu));
-    lines.push_back(fmt::format("schemes     : div(phi,U) {}, grad {}", s.convection.name(),
-                                s.gradient == GradientScheme::leastSquares ? "leastSquares" : "Gauss linear"));
+    lines.push_back(
+        fmt::format("schemes     : div(phi,U) {}, grad {}", s.convection.name(),
+                    s.gradient == GradientScheme::leastSquares ? "leastSquares" : "Gauss linear"));
     lines.push_back(fmt::format("solvers     : {}", flow_->describeSolvers()));
-    lines.push_back(fmt::format("projection  : nNonOrthogonalCorrectors {}, fluxInterpolation {}{}, faceVelocity {}, "
-                                "convection {}, maxCourant {:g}",
-                                s.nNonOrthogonalCorrectors, s.fluxInterpolation,
-                                s.fluxInterpolation == "consistent" ? fmt::format(" (rhieChowScale {:g})", s.rhieChowScale) : "",
-                                s.faceVelocity, s.semiImplicitConvection ? "semiImplicit" : "explicit", s.maxCourant));
+    lines.push_back(fmt::format(
+        "projection  : nNonOrthogonalCorrectors {}, fluxInterpolation {}{}, faceVelocity {}, "
+        "convection {}, maxCourant {:g}",
+        s.nNonOrthogonalCorrectors, s.fluxInterpolation,
+        s.fluxInterpolation == "consistent" ? fmt::format(" (rhieChowScale {:g})", s.rhieChowScale) : "",
+        s.faceVelocity, s.semiImplicitConvection ? "semiImplicit" : "explicit", s.maxCourant));
     std::vector<std::string> names;
     for (const auto& f : functions_)
         names.push_back(f->name());
-    lines.push_back(fmt::format("functions   : {}", names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+    lines.push_back(
+        fmt::format("functions   : {}", names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
     return lines;
 }
 
@@ -272,7 +290,8 @@ long FlowCase::run(const std::function<void()>& beforeStep) {
             return step;
         }
         const int reportInterval = time_->reportInterval();
-        if (step % reportInterval == 0 || step == nSteps || step == 1) { // the first: the Courant number at once
+        if (step % reportInterval == 0 || step == nSteps ||
+            step == 1) { // the first: the Courant number at once
             const double now = wallTime();
             const long sinceLast = step - lastReported;
             lastReported = step;
@@ -282,8 +301,8 @@ long FlowCase::run(const std::function<void()>& beforeStep) {
                 forces = fmt::format("  Cd {:.4f}  Cl {:+.4f}", forces_->latest().Cd, forces_->latest().Cl);
             log::info(
                 "Time = {:<10.6g} Courant max {:.3f}  continuity {:.1e}{}  {:.3f} ms/step  ETA {:.0f} s",
-                time_->value(), r.courantMax, r.continuityError, forces, 1e3 * (now - tReport) / double(sinceLast),
-                (now - t0) / step * (nSteps - step));
+                time_->value(), r.courantMax, r.continuityError, forces,
+                1e3 * (now - tReport) / double(sinceLast), (now - t0) / step * (nSteps - step));
             tReport = now;
         }
     }

@@ -23,8 +23,9 @@ struct FlowCaseOptions {
                                        // settings are still read, for forceSettings())
     bool requireOwnPlant = false;      // the start folder must hold a state of this case's ν and
                                        // inlet (run/PlantRecord.hpp): an InputError otherwise
-    std::optional<std::filesystem::path> plantReference{}; // whose U defines the inlet (default: the
-                                       // case's earliest time folder; dfEval: the training case's)
+    std::optional<std::filesystem::path>
+        plantReference{}; // whose U defines the inlet (default: the
+                          // case's earliest time folder; dfEval: the training case's)
 };
 
 class FlowCase {
@@ -43,9 +44,9 @@ public:
     void advance();
     /// Writes the current time folder (U, p, phi and the old convection term), atomically.
     void writeTime() const;
-    /// Runs to endTime (or, with stopAt steadyState, until the flow is steady), writing every writeInterval and
-    /// the last time; prints progress. Returns the steps taken.
-    /// `beforeStep` (if given) runs before every time step: where a controller sets the jets.
+    /// Runs to endTime (or, with stopAt steadyState, until the flow is steady), writing every writeInterval
+    /// and the last time; prints progress. Returns the steps taken. `beforeStep` (if given) runs before every
+    /// time step: where a controller sets the jets.
     long run(const std::function<void()>& beforeStep = {});
 
     /// Force coefficients of the forceCoeffs function object, one entry per step (empty if none).
@@ -54,7 +55,9 @@ public:
     const std::vector<double>& clHistory() const { return clHist_; }
     const ForceCoeffs* forceCoeffs() const { return forces_; }
     /// The first forceCoeffs function of controlDict: its name and settings (nullopt if none).
-    const std::optional<std::pair<std::string, ForceCoeffsSettings>>& forceSettings() const { return forceSettings_; }
+    const std::optional<std::pair<std::string, ForceCoeffsSettings>>& forceSettings() const {
+        return forceSettings_;
+    }
     /// The current flow as function objects and controllers see it (at `time`, default now).
     FlowView view() const { return view(time_->value()); }
     FlowView view(double time) const;

@@ -49,18 +49,19 @@ void compareCondition(const foam::Dict& initial, const foam::Dict& state, const 
         const std::string where = initial.path() + "." + key;
         const int line = initial.tokens(key).empty() ? 0 : initial.tokens(key).front().line;
         if (!state.has(key))
-            throw InputError({initial.file(), line, where},
-                             fmt::format("the state this run starts from has no such entry ({})",
-                                         stateFile.string()));
+            throw InputError(
+                {initial.file(), line, where},
+                fmt::format("the state this run starts from has no such entry ({})", stateFile.string()));
         if (initial.isDict(key)) {
             compareCondition(initial.subDict(key), state.subDict(key), stateFile);
             continue;
         }
         if (!sameValue(initial.tokens(key), state.tokens(key)))
-            throw InputError({initial.file(), line, where},
-                             fmt::format("'{}', but the state this run starts from was computed with '{}' ({}): "
-                                         "run cylinderFoamDRL again to make the uncontrolled state of this plant",
-                                         joined(initial.tokens(key)), joined(state.tokens(key)), stateFile.string()));
+            throw InputError(
+                {initial.file(), line, where},
+                fmt::format("'{}', but the state this run starts from was computed with '{}' ({}): "
+                            "run cylinderFoamDRL again to make the uncontrolled state of this plant",
+                            joined(initial.tokens(key)), joined(state.tokens(key)), stateFile.string()));
     }
 }
 
@@ -82,19 +83,21 @@ void checkStateBelongsToPlant(const fs::path& caseDir, const fs::path& initialDi
         return; // the initial condition is the plant's own
     const fs::path record = stateDir / "uniform" / "flowProperties";
     if (!fs::exists(record)) {
-        log::warning("{} has no uniform/flowProperties (written before 2026-12-24): whether it was computed with "
-                     "this case's nu is not checked",
-                     stateDir.string());
+        log::warning(
+            "{} has no uniform/flowProperties (written before 2026-12-24): whether it was computed with "
+            "this case's nu is not checked",
+            stateDir.string());
     } else {
         const Dictionary recorded = Dictionary::readFile(record);
         const double nuState = recorded.get<double>("nu");
         const double nu = flow.settings().nu;
         if (std::abs(nuState - nu) > 1e-12 * std::abs(nu)) {
             const Dictionary transport = Dictionary::readFile(caseDir / "constant" / "transportProperties");
-            throw InputError(transport.location("nu"),
-                             fmt::format("{:g}, but the state this run starts from, {}, was computed with nu {:g} "
-                                         "({}): run cylinderFoamDRL again to make the uncontrolled state of this plant",
-                                         nu, stateDir.string(), nuState, record.string()));
+            throw InputError(
+                transport.location("nu"),
+                fmt::format("{:g}, but the state this run starts from, {}, was computed with nu {:g} "
+                            "({}): run cylinderFoamDRL again to make the uncontrolled state of this plant",
+                            nu, stateDir.string(), nuState, record.string()));
         }
     }
     const foam::Dict initialU = foam::Dict::readFile(initialDir / "U");
@@ -105,7 +108,8 @@ void checkStateBelongsToPlant(const fs::path& caseDir, const fs::path& initialDi
     for (Label p = 0; p < static_cast<Label>(mesh.patches().size()); ++p) {
         const std::string& name = mesh.patches()[p].name;
         const BoundaryCondition* bc = flow.U().condition(p);
-        if (!bc || dynamic_cast<const ControlledCondition*>(bc) || !initialField.has(name) || !stateField.has(name))
+        if (!bc || dynamic_cast<const ControlledCondition*>(bc) || !initialField.has(name) ||
+            !stateField.has(name))
             continue; // empty patches; actuators (their state is theirs); patterns matched otherwise
         compareCondition(initialField.subDict(name), stateField.subDict(name), stateDir / "U");
     }

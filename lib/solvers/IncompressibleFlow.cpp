@@ -36,11 +36,13 @@ IncompressibleFlow::IncompressibleFlow(const PolyMesh& mesh, Time& time, VolFiel
     if (U_.nComponents() != 3 || p_.nComponents() != 1)
         throw Error("IncompressibleFlow: U must be a vector field and p a scalar field");
     if (settings_.fluxInterpolation != "consistent" && settings_.fluxInterpolation != "timeStepScaled")
-        throw InputError(fmt::format("unknown fluxInterpolation '{}'; valid choices are: consistent, timeStepScaled",
-                                     settings_.fluxInterpolation));
+        throw InputError(
+            fmt::format("unknown fluxInterpolation '{}'; valid choices are: consistent, timeStepScaled",
+                        settings_.fluxInterpolation));
     consistent_ = settings_.fluxInterpolation == "consistent";
     if (!(settings_.rhieChowScale > 0.0) || !std::isfinite(settings_.rhieChowScale))
-        throw InputError(fmt::format("rhieChowScale must be positive and finite, not {}", settings_.rhieChowScale));
+        throw InputError(
+            fmt::format("rhieChowScale must be positive and finite, not {}", settings_.rhieChowScale));
     if (settings_.faceVelocity != "linear" && settings_.faceVelocity != "quadratic")
         throw InputError(fmt::format("unknown faceVelocity '{}'; valid choices are: linear, quadratic",
                                      settings_.faceVelocity));
@@ -126,7 +128,8 @@ void IncompressibleFlow::evaluatePressureBoundary() {
     updatePressureForce();
 }
 
-void IncompressibleFlow::faceNormalGradient(const VolField& q, const CellGradients* grad, Eigen::VectorXd& G) const {
+void IncompressibleFlow::faceNormalGradient(const VolField& q, const CellGradients* grad,
+                                            Eigen::VectorXd& G) const {
     const auto& own = mesh_.owner();
     const auto& nei = mesh_.neighbour();
     const Label nI = mesh_.nInternalFaces();
@@ -181,9 +184,10 @@ void IncompressibleFlow::buildMatrices() {
         SparseMatrix A = assembleDiffusionMatrix(geo_, 0.5 * settings_.nu, massDiag, U_, g.front());
         if (settings_.semiImplicitConvection) { // the matrix is completed every step (predictVelocity)
             if (!solver->acceptsNonSymmetric())
-                throw InputError(fmt::format("semi-implicit convection makes the velocity matrix non-symmetric; "
-                                             "the U solver '{}' needs a symmetric one (use biCGStab)",
-                                             settings_.velocitySolver.solver));
+                throw InputError(
+                    fmt::format("semi-implicit convection makes the velocity matrix non-symmetric; "
+                                "the U solver '{}' needs a symmetric one (use biCGStab)",
+                                settings_.velocitySolver.solver));
             if (velocityBase_.empty())
                 locateFaceEntries(A);
             else if (A.nonZeros() != velocityBase_.front().nonZeros()) // one pattern: faceEntries_ serve all
@@ -200,7 +204,8 @@ void IncompressibleFlow::buildMatrices() {
     Eigen::VectorXd refDiag = Eigen::VectorXd::Zero(n);
     if (!pressureFixedSomewhere_) {
         if (settings_.pRefCell < 0 || settings_.pRefCell >= n)
-            throw InputError(fmt::format("pRefCell {} is not a cell of the mesh (0..{})", settings_.pRefCell, n - 1));
+            throw InputError(
+                fmt::format("pRefCell {} is not a cell of the mesh (0..{})", settings_.pRefCell, n - 1));
         // Pins the otherwise undetermined constant of δp (like OpenFOAM's setReference).
         refDiag[settings_.pRefCell] = geo_.deltaCoeffs()[0];
     }
@@ -240,8 +245,8 @@ void IncompressibleFlow::updateCellTimeScales() {
     }
     // τ_P = s V_P / A'_P, A'_P = Σ_f ν a_f + ½ Σ_f |φ_f|: the diagonal of the momentum operator without its
     // time derivative (diffusion, and convection as an upwind scheme would have it): how long the cell takes
-    // to exchange momentum with its neighbours.  It has no Δt in it, so neither has the steady smoothing τ RC.
-    // s = rhieChowScale: the smoothing is a consistent error term, and how much of it a mesh tolerates
+    // to exchange momentum with its neighbours.  It has no Δt in it, so neither has the steady smoothing τ
+    // RC. s = rhieChowScale: the smoothing is a consistent error term, and how much of it a mesh tolerates
     // differs (docs/validation.md measures the lift amplitude against s).
     cellTimeScale_.resize(n);
     const double scale = settings_.rhieChowScale;
@@ -254,7 +259,8 @@ void IncompressibleFlow::updateCellTimeScales() {
 std::string IncompressibleFlow::describeSolvers() const {
     std::string s = "p: " + pressureSolver_->description();
     for (std::size_t g = 0; g < componentGroups_.size(); ++g)
-        s += fmt::format("; U{}: {}", fmt::join(componentGroups_[g], ","), velocitySolvers_[g]->description());
+        s +=
+            fmt::format("; U{}: {}", fmt::join(componentGroups_[g], ","), velocitySolvers_[g]->description());
     return s;
 }
 
@@ -306,8 +312,7 @@ const VolField& IncompressibleFlow::pressureAtVelocityTime() const {
     return pressureNow_;
 }
 
-template <ConvectionKind K, int NC, bool SemiImplicit>
-void IncompressibleFlow::explicitFaceTerms() {
+template <ConvectionKind K, int NC, bool SemiImplicit> void IncompressibleFlow::explicitFaceTerms() {
     const auto& own = mesh_.owner();
     const Label nI = mesh_.nInternalFaces();
     const auto& w = geo_.weights();
@@ -398,8 +403,7 @@ void IncompressibleFlow::explicitFaceTerms() {
     });
 }
 
-template <ConvectionKind K>
-void IncompressibleFlow::explicitFaceTermsFor(std::size_t nComponents) {
+template <ConvectionKind K> void IncompressibleFlow::explicitFaceTermsFor(std::size_t nComponents) {
     const bool semi = settings_.semiImplicitConvection;
     if (nComponents == 1)
         semi ? explicitFaceTerms<K, 1, true>() : explicitFaceTerms<K, 1, false>();
@@ -461,7 +465,8 @@ void IncompressibleFlow::predictVelocity() {
     // Explicit terms at tⁿ: convection (Adams–Bashforth) and half the diffusion.
     {
         ScopedTimer t(timers_["explicit terms"]);
-        // gradU_ holds ∇uⁿ where evaluateVelocityBoundary keeps it; the schemes other than linear need it too.
+        // gradU_ holds ∇uⁿ where evaluateVelocityBoundary keeps it; the schemes other than linear need it
+        // too.
         if (settings_.convection.needsGradient() && !keepVelocityGradient_)
             cellGradient(geo_, U_, settings_.gradient, gradU_);
         // conv_ = C(uⁿ); rhsU_ = ν/2 ∇²uⁿ with the non-orthogonal part of the implicit half lagged
@@ -541,7 +546,8 @@ void IncompressibleFlow::updateFluxQuadrature() {
             const SymmetricMatrix H = wf * hessianU_.block<1, 6>(P, 6 * k).transpose() +
                                       (1.0 - wf) * hessianU_.block<1, 6>(N, 6 * k).transpose();
             // H:J and dᵀHd with the off-diagonal entries (xy, xz, yz) counted twice
-            const double HJ = H[0] * J[0] + H[3] * J[3] + H[5] * J[5] + 2.0 * (H[1] * J[1] + H[2] * J[2] + H[4] * J[4]);
+            const double HJ =
+                H[0] * J[0] + H[3] * J[3] + H[5] * J[5] + 2.0 * (H[1] * J[1] + H[2] * J[2] + H[4] * J[4]);
             const double dHd = H[0] * d.x() * d.x() + H[3] * d.y() * d.y() + H[5] * d.z() * d.z() +
                                2.0 * (H[1] * d.x() * d.y() + H[2] * d.x() * d.z() + H[4] * d.y() * d.z());
             double gradSkew = 0.0;
@@ -575,7 +581,8 @@ void IncompressibleFlow::computePredictedFluxes(bool withMemory) {
 
     divStar_.setZero();
     // Rhie–Chow: the face flux of u* with the cell pressure gradient swapped for the compact face one,
-    // and the memory of the old face flux,  φ* = ū*_f·S + c_f (φⁿ − ūⁿ_f·S) + D_f RC_f(pⁿ⁻½)  (see the header).
+    // and the memory of the old face flux,  φ* = ū*_f·S + c_f (φⁿ − ūⁿ_f·S) + D_f RC_f(pⁿ⁻½)  (see the
+    // header).
     const int nc = static_cast<int>(components_.size());
     const double* uStar[3];
     const double* uOld[3];
@@ -658,8 +665,7 @@ void IncompressibleFlow::solvePressureCorrection(bool predictNonOrthogonal) {
     // the k_f·∇δp the fluxes end with is then O(Δt²) from the converged one, and the run second order
     // in time; without correctors it lags by a step (first order).  Without correctors that start is
     // unstable on gridII's 42° faces (the deferred correction converges there with alternating sign).
-    const bool predict = predictNonOrthogonal && previousIncrement_ && nCorr > 0 &&
-                         consistent_;
+    const bool predict = predictNonOrthogonal && previousIncrement_ && nCorr > 0 && consistent_;
     rhsP_ = -divStar_ / dt;
     if (predict) {
         gradientDp_->evaluate(dp_, gradDp_);
@@ -815,9 +821,9 @@ void IncompressibleFlow::initialiseFluxes() {
 }
 
 FlowState IncompressibleFlow::saveState() const {
-    return FlowState{U_.cells(),         U_.boundary(), p_.cells(),       p_.boundary(), phi_,
-                     convOld_,           haveOld_,      phiOld_,          haveOldFlux_,  gradU_,
-                     gradP_,             dp_.cells(),   previousIncrement_, time_.value(), time_.timeIndex()};
+    return FlowState{U_.cells(),         U_.boundary(), p_.cells(),       p_.boundary(), phi_,   convOld_,
+                     haveOld_,           phiOld_,       haveOldFlux_,     gradU_,        gradP_, dp_.cells(),
+                     previousIncrement_, time_.value(), time_.timeIndex()};
 }
 
 void IncompressibleFlow::restoreState(const FlowState& s) {

@@ -76,17 +76,17 @@ namespace dfdrl {
 
 struct IncompressibleFlowSettings {
     double nu = 1e-3;
-    ConvectionScheme convection;       // linear (default), linearUpwind, LUST, limitedLinearV k
+    ConvectionScheme convection; // linear (default), linearUpwind, LUST, limitedLinearV k
     GradientScheme gradient = GradientScheme::leastSquares;
-    int nNonOrthogonalCorrectors = 0;  // extra pressure solves for the non-orthogonal correction
+    int nNonOrthogonalCorrectors = 0;             // extra pressure solves for the non-orthogonal correction
     std::string fluxInterpolation = "consistent"; // consistent | timeStepScaled (see above)
-    double rhieChowScale = 1.0;        // consistent: the steady smoothing is rhieChowScale × τ RC
+    double rhieChowScale = 1.0;          // consistent: the steady smoothing is rhieChowScale × τ RC
     std::string faceVelocity = "linear"; // linear | quadratic (see above)
     bool semiImplicitConvection = false; // convection: explicit (Adams–Bashforth) | semiImplicit (see above)
     LinearSolverSettings pressureSolver;
     LinearSolverSettings velocitySolver;
-    double maxCourant = 5.0;           // a larger Courant number stops the run as diverged
-    Label pRefCell = 0;                // used only when no boundary fixes the pressure
+    double maxCourant = 5.0; // a larger Courant number stops the run as diverged
+    Label pRefCell = 0;      // used only when no boundary fixes the pressure
     double pRefValue = 0.0;
 };
 
@@ -95,7 +95,7 @@ struct StepReport {
     double courantMax = 0.0;
     double courantMean = 0.0;
     double continuityError = 0.0; // max |Σ φ| / V · Δt over cells
-    double velocityRate = 0.0;    // max |uⁿ⁺¹ − uⁿ| / (Δt max |uⁿ⁺¹|) over cells: how far from steady (1/time)
+    double velocityRate = 0.0; // max |uⁿ⁺¹ − uⁿ| / (Δt max |uⁿ⁺¹|) over cells: how far from steady (1/time)
 };
 
 /// Everything that carries over from one step to the next: restoring it continues the run bit
@@ -193,7 +193,8 @@ public:
 private:
     void buildMatrices();
     void predictVelocity();
-    // φ*; withMemory: carry (φⁿ − ūⁿ_f·S) over (false for the start-up projection, whose φ is not yet a flux).
+    // φ*; withMemory: carry (φⁿ − ūⁿ_f·S) over (false for the start-up projection, whose φ is not yet a
+    // flux).
     void computePredictedFluxes(bool withMemory);
     // Σ_f ν a_f per cell (the viscous part of τ's operator), once.
     void buildViscousDiagonal();
@@ -225,11 +226,10 @@ private:
     // conv_ = C(uⁿ) = Σ_f φ_f u_f (semi-implicit: E, without M's part) and
     // rhsU_ = Σ_f [ν/2 a_f (u_N − u_P) + ν k_f·(∇u)_f], per cell and
     // solved component, in one pass over the faces and one over the non-orthogonal ones
-    // (K: the convection scheme; NC: the number of solved components; SemiImplicit: convection's M part left out).
-    template <ConvectionKind K, int NC, bool SemiImplicit>
-    void explicitFaceTerms();
-    template <ConvectionKind K>
-    void explicitFaceTermsFor(std::size_t nComponents);
+    // (K: the convection scheme; NC: the number of solved components; SemiImplicit: convection's M part left
+    // out).
+    template <ConvectionKind K, int NC, bool SemiImplicit> void explicitFaceTerms();
+    template <ConvectionKind K> void explicitFaceTermsFor(std::size_t nComponents);
     // Semi-implicit convection: the matrix part ½ M(φ̃) into convectionValues_ and −½ M(φ̃) uⁿ into rhsU_
     // (explicitFaceTerms leaves E in conv_).
     void implicitConvection();
@@ -242,17 +242,17 @@ private:
     IncompressibleFlowSettings settings_;
     VolField U_;
     VolField p_;
-    VolField dp_; // δp, with the pressure's condition types and zero reference values
-    mutable VolField pressureNow_;            // pressureAtVelocityTime(), made when asked for
+    VolField dp_;                  // δp, with the pressure's condition types and zero reference values
+    mutable VolField pressureNow_; // pressureAtVelocityTime(), made when asked for
     mutable bool pressureNowCurrent_ = false; // it belongs to p_ and dp_ as they are
     Eigen::VectorXd phi_;
 
     bool haveOld_ = false; // convOld_ holds C(uⁿ⁻¹) (semi-implicit: E(φⁿ⁻¹, uⁿ⁻¹))
     Eigen::VectorXd phiOld_, phiPrevious_; // φⁿ⁻¹, and φⁿ kept during a step (semi-implicit convection)
     bool haveOldFlux_ = false;
-    std::vector<SparseMatrix> velocityBase_;   // per group: V/Δt + ν/2 (−∇²) (semi-implicit convection)
-    SparseMatrix velocityMatrix_;              // the step's: base + ½ M(φ̃)
-    Eigen::VectorXd convectionValues_;         // ½ M(φ̃) in the matrices' pattern
+    std::vector<SparseMatrix> velocityBase_; // per group: V/Δt + ν/2 (−∇²) (semi-implicit convection)
+    SparseMatrix velocityMatrix_;            // the step's: base + ½ M(φ̃)
+    Eigen::VectorXd convectionValues_;       // ½ M(φ̃) in the matrices' pattern
     std::vector<std::array<int, 4>> faceEntries_; // per internal face (locateFaceEntries)
 
     // Gradients consistent with the boundary values (finiteVolume/Gradient.hpp), one per field.
@@ -264,9 +264,9 @@ private:
     Eigen::VectorXd fluxQuadrature_;             // q_f of uⁿ on the internal faces (quadratic)
     /// q_f of the current U (faceVelocity: quadratic).
     void updateFluxQuadrature();
-    std::vector<Label> changedPatches_;                // boundaryConditionsChanged's last patches,
-    BoundaryConsistentGradient::Rows changedRows_;      // and the rows of ∇U they enter
-    bool keepVelocityGradient_ = false; // gradU_ is kept current with U (non-orthogonal or skewed boundary)
+    std::vector<Label> changedPatches_;            // boundaryConditionsChanged's last patches,
+    BoundaryConsistentGradient::Rows changedRows_; // and the rows of ∇U they enter
+    bool keepVelocityGradient_ = false;   // gradU_ is kept current with U (non-orthogonal or skewed boundary)
     bool skewedVelocityBoundary_ = false; // some extrapolated face of U is off its owner's normal
 
     // work arrays
@@ -275,21 +275,21 @@ private:
     CellGradients pressureForce_;          // R(G(p)), kept with consistent fluxes (see updatePressureForce)
     bool consistent_ = true;               // fluxInterpolation: consistent
     Eigen::VectorXd pressureFaceGradient_; // G_f(p)
-    CellGradients gradDp_;            // ∇δp of the last corrector's k_f·∇δp (unused without correctors)
-    bool correctedNonOrth_ = false;   // this step's δp solve had a non-orthogonal part
-    bool previousIncrement_ = false;  // dp_ holds the last step's δp
-    Eigen::VectorXd faceCorrection_;  // G_f on every face (0 where the velocity is prescribed)
-    CellGradients cellCorrection_;    // R(G)
+    CellGradients gradDp_;           // ∇δp of the last corrector's k_f·∇δp (unused without correctors)
+    bool correctedNonOrth_ = false;  // this step's δp solve had a non-orthogonal part
+    bool previousIncrement_ = false; // dp_ holds the last step's δp
+    Eigen::VectorXd faceCorrection_; // G_f on every face (0 where the velocity is prescribed)
+    CellGradients cellCorrection_;   // R(G)
     Eigen::MatrixXd rhsU_, Ustar_, UstarB_;
     Eigen::VectorXd phiStar_, divStar_, rhsP_;
-    Eigen::VectorXd viscousDiagonal_, cellTimeScale_; // Σ ν a_f and τ_P per cell
+    Eigen::VectorXd viscousDiagonal_, cellTimeScale_;       // Σ ν a_f and τ_P per cell
     std::vector<Eigen::MatrixXd> groupRhs_, groupSolution_; // per velocity solver: its components' columns
-    Eigen::VectorXd sumAbsPhi_, netPhi_;                   // per cell: Σ|φ| and Σφ of the new fluxes (correct)
-    bool fluxSumsCurrent_ = false;                         // sumAbsPhi_ belongs to phi_ as it is
+    Eigen::VectorXd sumAbsPhi_, netPhi_; // per cell: Σ|φ| and Σφ of the new fluxes (correct)
+    bool fluxSumsCurrent_ = false;       // sumAbsPhi_ belongs to phi_ as it is
 
     // solvers: one per distinct velocity-component matrix, one for δp
-    std::vector<int> components_;                      // solved components (2 in 2D)
-    std::vector<std::vector<int>> componentGroups_;    // components sharing a matrix
+    std::vector<int> components_;                   // solved components (2 in 2D)
+    std::vector<std::vector<int>> componentGroups_; // components sharing a matrix
     std::vector<std::unique_ptr<LinearSolver>> velocitySolvers_;
     std::unique_ptr<LinearSolver> pressureSolver_;
     bool pressureFixedSomewhere_ = false;

@@ -12,9 +12,9 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "drl/FlowControlEnvironment.hpp"
 #include "core/Error.hpp"
 #include "core/Version.hpp"
+#include "drl/FlowControlEnvironment.hpp"
 #include "rl/AgentProperties.hpp"
 #include "rl/Checkpoint.hpp"
 #include "rl/PolicyExport.hpp"
@@ -80,8 +80,9 @@ public:
     /// Row i of `actions` to environment i (agent units, [-1, 1]; clipped and scaled as in dfTrain).
     std::vector<rl::StepResult> step(const Eigen::MatrixXd& actions) {
         if (actions.rows() != count() || actions.cols() != actionSize())
-            throw InputError(fmt::format("the actions must be {} × {} (environments × action size), not {} × {}",
-                                         count(), actionSize(), actions.rows(), actions.cols()));
+            throw InputError(
+                fmt::format("the actions must be {} × {} (environments × action size), not {} × {}", count(),
+                            actionSize(), actions.rows(), actions.cols()));
         std::vector<rl::StepResult> results(count());
         {
             py::gil_scoped_release free;
@@ -160,7 +161,8 @@ struct Controller {
     Eigen::VectorXd act(const Eigen::VectorXd& observation) {
         check(observation);
         if (last.size() == 0)
-            throw InputError("Controller.act before Controller.reset: an episode starts with reset(observation)");
+            throw InputError(
+                "Controller.act before Controller.reset: an episode starts with reset(observation)");
         return decide(policy.lifter.push(observation, last));
     }
 
@@ -182,7 +184,8 @@ private:
 } // namespace
 
 PYBIND11_MODULE(_dfdrl, m) {
-    m.doc() = "dfdrl's C++ core: the flow-control environments of a case and trained policies (docs/python.md)";
+    m.doc() =
+        "dfdrl's C++ core: the flow-control environments of a case and trained policies (docs/python.md)";
     m.attr("__version__") = std::string(buildVersion());
 
     // Bad input raises Python's ValueError with the C++ message (file:line:key), I/O trouble OSError.
@@ -205,24 +208,31 @@ PYBIND11_MODULE(_dfdrl, m) {
         .def_property_readonly("actions_per_episode", &Environments::actionsPerEpisode)
         .def("describe", &Environments::describe)
         .def("reset", &Environments::reset, py::arg("seeds"))
-        .def("step", [](Environments& e, const Eigen::MatrixXd& actions) {
-            return stepTuple(e.step(actions), e.observationSize());
-        }, py::arg("actions"))
+        .def(
+            "step",
+            [](Environments& e, const Eigen::MatrixXd& actions) {
+                return stepTuple(e.step(actions), e.observationSize());
+            },
+            py::arg("actions"))
         .def("freeze_statistics", &Environments::freezeStatistics, py::arg("frozen"));
 
     py::class_<Controller>(m, "Controller")
         .def(py::init<const std::filesystem::path&>(), py::arg("file"))
-        .def_property_readonly("observation_size", [](const Controller& c) { return c.policy.observationSize(); })
+        .def_property_readonly("observation_size",
+                               [](const Controller& c) { return c.policy.observationSize(); })
         .def_property_readonly("action_size", [](const Controller& c) { return c.policy.actionSize(); })
         .def_property_readonly("state_size", [](const Controller& c) { return c.policy.lifter.stateSize(); })
         .def("reset", &Controller::reset, py::arg("observation"))
         .def("act", &Controller::act, py::arg("observation"))
         .def("describe", [](const Controller& c) { return c.policy.lifter.describe(); });
 
-    m.def("export_policy", [](const std::filesystem::path& policy, const std::filesystem::path& json) {
-        if (!rl::isExportedPolicy(json))
-            throw InputError(fmt::format("'{}': an exported policy's name ends in .json", json.string()));
-        rl::exportPolicy(rl::readPolicy(policy), json);
-    }, py::arg("policy"), py::arg("json"),
-          "Writes a policy file (or an export) as JSON + NumPy weights, as the policyExport application does.");
+    m.def(
+        "export_policy",
+        [](const std::filesystem::path& policy, const std::filesystem::path& json) {
+            if (!rl::isExportedPolicy(json))
+                throw InputError(fmt::format("'{}': an exported policy's name ends in .json", json.string()));
+            rl::exportPolicy(rl::readPolicy(policy), json);
+        },
+        py::arg("policy"), py::arg("json"),
+        "Writes a policy file (or an export) as JSON + NumPy weights, as the policyExport application does.");
 }

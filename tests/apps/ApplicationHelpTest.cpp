@@ -28,7 +28,8 @@ TEST(ApplicationHelp, EveryProgramPrintsItsUsageAndExitsZero) {
         const RunResult r = run(entry.path().string() + " -help");
         EXPECT_EQ(r.status, 0) << entry.path().filename() << ":\n" << r.output;
         EXPECT_NE(r.output.find("Usage: " + entry.path().filename().string()), std::string::npos)
-            << entry.path().filename() << ":\n" << r.output;
+            << entry.path().filename() << ":\n"
+            << r.output;
     }
     EXPECT_GE(programs, 10); // the applications and the benchmarks
 }

@@ -48,7 +48,8 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
     ASSERT_EQ(r.status, 0) << r.output;
     const fs::path runDir = caseDir / "run.refine1.5.rhieChowScale0.5";
     EXPECT_TRUE(fs::exists(runDir / "constant/polyMesh/owner")) << r.output;
-    EXPECT_NE(readFile(runDir / "system/fvSolution").find("projection:\n  rhieChowScale: 0.5\n"), std::string::npos)
+    EXPECT_NE(readFile(runDir / "system/fvSolution").find("projection:\n  rhieChowScale: 0.5\n"),
+              std::string::npos)
         << readFile(runDir / "system/fvSolution");
     const std::string dict = readFile(runDir / "system/blockMeshDict");
     EXPECT_NE(dict.find("nRing       42;"), std::string::npos) << dict; // 28 × 1.5
@@ -56,8 +57,8 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
     EXPECT_FALSE(fs::exists(runDir / "log.cylinderFoamDRL")); // -meshOnly
 
     // The second mesh: the O-grid split at a circle, the dictionary the one its script writes.
-    const RunResult annulus =
-        run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() + " -mesh annulus -meshOnly");
+    const RunResult annulus = run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() +
+                                  " -mesh annulus -meshOnly");
     ASSERT_EQ(annulus.status, 0) << annulus.output;
     const std::string checkMesh = readFile(caseDir / "run.annulus/log.checkMesh");
     EXPECT_NE(checkMesh.find("cells:            17015"), std::string::npos) << checkMesh;
@@ -72,8 +73,10 @@ TEST(BlockMeshCase, AllrunMeshOnlyRefinesAndSetsTheSmoothing) {
                                " -mesh annulus -semiImplicit -meshOnly");
     ASSERT_EQ(semi.status, 0) << semi.output;
     const std::string fvSolution = readFile(caseDir / "run.annulus.semiImplicit/system/fvSolution");
-    EXPECT_NE(fvSolution.find("  U:\n    solver: biCGStab\n    tolerance: 1e-8\nprojection:\n  convection: semiImplicit\n"),
-              std::string::npos)
+    EXPECT_NE(
+        fvSolution.find(
+            "  U:\n    solver: biCGStab\n    tolerance: 1e-8\nprojection:\n  convection: semiImplicit\n"),
+        std::string::npos)
         << fvSolution;
 
     // An unknown option or mesh prints the usage and fails.
@@ -97,7 +100,8 @@ TEST(ValidationBlockMeshAnnulus, TwoDTwoAgreesWithPimpleFoamConvergedInTime) {
     const fs::path caseDir = copyOfCase("dfdrl_blockMeshAnnulus");
     const fs::path root = caseDir.parent_path().parent_path();
 
-    const RunResult r = run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() + " -mesh annulus");
+    const RunResult r =
+        run("DFDRL_BIN=" + binDir.string() + " " + (caseDir / "Allrun").string() + " -mesh annulus");
     ASSERT_EQ(r.status, 0) << r.output;
     std::map<std::string, double> summary;
     std::istringstream in(readFile(caseDir / "run.annulus/postProcessing/forceCoeffs/forceSummary.dat"));

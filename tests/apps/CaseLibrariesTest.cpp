@@ -41,7 +41,8 @@ TEST(CaseLibraries, TheSolverLoadsTheLibrariesOfControlDictAndUsesWhatTheyRegist
         // one row per execute, counted 1, 2, …: the initial state and each of the steps the log reports
         ASSERT_GE(rows.size(), 2u) << steps;
         EXPECT_EQ(rows.back().substr(rows.back().find('\t') + 1), std::to_string(rows.size())) << steps;
-        EXPECT_NE(r.output.find(std::to_string(rows.size() - 1) + " steps in"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find(std::to_string(rows.size() - 1) + " steps in"), std::string::npos)
+            << r.output;
     }
 }
 

@@ -21,14 +21,14 @@ using namespace dfdrl::test;
 
 namespace {
 
-
 /// A coarse copy of the tutorial, meshed, ending at endTime.
 fs::path coarseCase(const std::string& name, const std::string& endTime, const std::string& writeInterval) {
     RunResult mesher;
     const fs::path dir = coarseTutorialCopy(name, mesher);
     EXPECT_EQ(mesher.status, 0) << mesher.output;
     substituteInFile(dir / "system/controlDict", "endTime: 8", "endTime: " + endTime);
-    substituteInFile(dir / "system/controlDict", "writeInterval: 1 ", "writeInterval: " + writeInterval + " ");
+    substituteInFile(dir / "system/controlDict", "writeInterval: 1 ",
+                     "writeInterval: " + writeInterval + " ");
     return dir;
 }
 
@@ -52,7 +52,8 @@ TEST(CylinderFoamDRL, CoarseRunWritesTimesForcesAndProbes) {
     EXPECT_TRUE(fs::exists(dir / "0.05/p"));
     EXPECT_TRUE(fs::exists(dir / "0.05/phi"));
     const std::string coeffs = readFile(dir / "postProcessing/forceCoeffs/0/coefficient.dat");
-    EXPECT_NE(coeffs.find("# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\tQstar_jet1\tQstar_jet2\n"), std::string::npos);
+    EXPECT_NE(coeffs.find("# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\tQstar_jet1\tQstar_jet2\n"),
+              std::string::npos);
     // 100 steps plus the initial state
     EXPECT_EQ(std::count(coeffs.begin(), coeffs.end(), '\n'), 10 + 101);
     EXPECT_TRUE(fs::exists(dir / "postProcessing/probes/0/p.dat"));
@@ -84,7 +85,8 @@ TEST(CylinderFoamDRL, RestartContinuesAsIfUninterrupted) {
 
 // A straight run to t = 0.021 and one restarted from t = 0.0105, both of the coarse case as `edit`
 // leaves it, must end with the same fields and forces.
-static void expectRestartContinuesBitForBit(const std::string& name, const std::function<void(const fs::path&)>& edit) {
+static void expectRestartContinuesBitForBit(const std::string& name,
+                                            const std::function<void(const fs::path&)>& edit) {
     const auto editedCase = [&](const std::string& suffix, const std::string& endTime) {
         const fs::path dir = coarseCase(name + suffix, endTime, "0.0105");
         edit(dir);
@@ -112,7 +114,8 @@ static void expectRestartContinuesBitForBit(const std::string& name, const std::
 // continue bit for bit as well: the law's time may not depend on how the run got there.
 TEST(CylinderFoamDRL, RestartUnderSinusoidalControlContinuesBitForBit) {
     expectRestartContinuesBitForBit("sinusoid", [](const fs::path& dir) {
-        substituteInFile(dir / "constant/controlProperties", "actionInterval: 0.025", "actionInterval: 0.0025");
+        substituteInFile(dir / "constant/controlProperties", "actionInterval: 0.025",
+                         "actionInterval: 0.0025");
         substituteInFile(dir / "constant/controlProperties", "type: none ",
                          "type: sinusoid\n  amplitude: 1\n  frequency: 7.3\n  phase: 10\n ");
     });
@@ -133,11 +136,13 @@ TEST(CylinderFoamDRL, RestartUnderTwoActuatorsContinuesBitForBit) {
 // With a non-orthogonal corrector the next step starts from the last δp: written as pressureIncrement.
 TEST(CylinderFoamDRL, RestartWithANonOrthogonalCorrectorContinuesBitForBit) {
     expectRestartContinuesBitForBit("corrector", [](const fs::path& dir) {
-        substituteInFile(dir / "system/fvSolution", "nNonOrthogonalCorrectors: 0", "nNonOrthogonalCorrectors: 1");
+        substituteInFile(dir / "system/fvSolution", "nNonOrthogonalCorrectors: 0",
+                         "nNonOrthogonalCorrectors: 1");
     });
 }
 
-// Semi-implicit convection extrapolates the convecting flux from the last two steps: φⁿ⁻¹ is written as phi_0.
+// Semi-implicit convection extrapolates the convecting flux from the last two steps: φⁿ⁻¹ is written as
+// phi_0.
 static void makeConvectionSemiImplicit(const fs::path& dir) {
     substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "convection: semiImplicit\n  maxCourant: 5");
     substituteInFile(dir / "system/fvSolution", "  U:\n    solver: cholmod\n    ordering: amd",
@@ -172,8 +177,9 @@ TEST(CylinderFoamDRL, ExplicitConvectionWarnsOnceWhenItsCourantNumberPassesItsLi
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("Time = 0.0025     Courant max"), std::string::npos) << r.output;
-    const std::string warning = "with explicit convection, which tends to diverge above about 0.7: reduce deltaT "
-                                "(system/controlDict) or set `projection.convection: semiImplicit`";
+    const std::string warning =
+        "with explicit convection, which tends to diverge above about 0.7: reduce deltaT "
+        "(system/controlDict) or set `projection.convection: semiImplicit`";
     const std::size_t first = r.output.find(warning);
     EXPECT_NE(first, std::string::npos) << r.output;
     EXPECT_EQ(r.output.find(warning, first + 1), std::string::npos) << "said more than once:\n" << r.output;
@@ -189,7 +195,8 @@ TEST(CylinderFoamDRL, ExplicitConvectionWarnsOnceWhenItsCourantNumberPassesItsLi
 // the written inlet keeps the table.
 TEST(CylinderFoamDRL, RestartMidTableOfTheInflowContinuesBitForBit) {
     expectRestartContinuesBitForBit("inletTable", [](const fs::path& dir) {
-        substituteInFile(dir / "0/U", "Um              1.5;", "Um              table ((0 1.2) (0.015 1.5) (1 1.5));");
+        substituteInFile(dir / "0/U", "Um              1.5;",
+                         "Um              table ((0 1.2) (0.015 1.5) (1 1.5));");
     });
     const std::string written = readFile(fs::temp_directory_path() / "dfdrl_inletTableRestarted/0.0105/U");
     EXPECT_NE(written.find("table ( ( 0 1.2 ) ( 0.015 1.5 ) ( 1 1.5 ) );"), std::string::npos) << written;
@@ -209,7 +216,8 @@ TEST(CylinderFoamDRL, FieldAverageContinuesBitForBitAfterARestart) {
         EXPECT_TRUE(readFile(straight / file) == readFile(restarted / file)) << file << " differs";
     }
     EXPECT_TRUE(fs::exists(restarted / "0.0105/UMean"));
-    EXPECT_NE(readFile(straight / "0.021/uniform/functionObjects/fieldAverage1").find("U: 0.016"), std::string::npos)
+    EXPECT_NE(readFile(straight / "0.021/uniform/functionObjects/fieldAverage1").find("U: 0.016"),
+              std::string::npos)
         << readFile(straight / "0.021/uniform/functionObjects/fieldAverage1");
     EXPECT_NE(readFile(straight / "0.021/UMean"), readFile(straight / "0.021/U"));
 }
@@ -226,7 +234,8 @@ TEST(CylinderFoamDRL, DivergenceStopsTheRunAndKeepsTheLastGoodTime) {
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("time 0.0105 (step 21): Courant number"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("exceeds maxCourant 0.001"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("the last written time folder holds the last good state"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the last written time folder holds the last good state"), std::string::npos)
+        << r.output;
     EXPECT_EQ(readFile(dir / "0.01/U"), good);
     for (const auto& entry : fs::directory_iterator(dir))
         EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
@@ -237,9 +246,10 @@ TEST(CylinderFoamDRLInputErrors, TypoInControlDictNamesFileLineAndKey) {
     substituteInFile(dir / "system/controlDict", "reportInterval:", "reportIntervall:");
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.output.find("system/controlDict:8:reportIntervall: unknown key 'reportIntervall' (did you mean "
-                            "'reportInterval'?)"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find("system/controlDict:8:reportIntervall: unknown key 'reportIntervall' (did you mean "
+                      "'reportInterval'?)"),
+        std::string::npos)
         << r.output;
 }
 
@@ -306,8 +316,8 @@ TEST(CylinderFoamDRL, FailedForceWriteStopsTheRunNamingTheFile) {
 TEST(CylinderFoamDRL, FailedTimeWriteLeavesNoPartialFolder) {
     const fs::path dir = coarseCase("fullDiskTime", "0.001", "0.001");
     // SIGXFSZ ignored, so that the write past the limit fails (EFBIG) instead of killing the program.
-    const RunResult r = run("sh -c \"trap '' XFSZ; ulimit -f 100; exec " + (binDir / "cylinderFoamDRL").string() +
-                            " -case " + dir.string() + "\"");
+    const RunResult r = run("sh -c \"trap '' XFSZ; ulimit -f 100; exec " +
+                            (binDir / "cylinderFoamDRL").string() + " -case " + dir.string() + "\"");
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("write failed"), std::string::npos) << r.output;
     for (const auto& entry : fs::directory_iterator(dir))
@@ -326,8 +336,8 @@ TEST(CylinderMesh, FailedWriteKeepsTheOldMesh) {
         before[entry.path().filename().string()] = readFile(entry.path());
     substituteInFile(dir / "system/cylinderMeshDict", "preset: coarse", "preset: gridII");
     // SIGXFSZ ignored, so that the write past the limit fails (EFBIG) instead of killing the program.
-    const RunResult r = run("sh -c \"trap '' XFSZ; ulimit -f 1024; exec " + (binDir / "cylinderMesh").string() +
-                            " -case " + dir.string() + "\"");
+    const RunResult r = run("sh -c \"trap '' XFSZ; ulimit -f 1024; exec " +
+                            (binDir / "cylinderMesh").string() + " -case " + dir.string() + "\"");
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("write failed"), std::string::npos) << r.output;
     std::map<std::string, std::string> after;
@@ -343,7 +353,8 @@ TEST(CylinderMesh, FailedWriteKeepsTheOldMesh) {
 // silently replacing an earlier one.
 TEST(CylinderFoamDRLInputErrors, TimePrecisionThatMergesWriteTimesNamesTheKey) {
     const fs::path dir = coarseCase("timePrecision", "0.002", "0.0005");
-    substituteInFile(dir / "system/controlDict", "reportInterval: 500", "reportInterval: 500\ntimePrecision: 1");
+    substituteInFile(dir / "system/controlDict", "reportInterval: 500",
+                     "reportInterval: 500\ntimePrecision: 1");
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     EXPECT_NE(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("system/controlDict:9:timePrecision: 1 significant digits cannot tell the times"),
@@ -368,26 +379,34 @@ TEST(CylinderFoamDRLInputErrors, NonsenseRangesAreRefusedNamingFileLineAndKey) {
     const std::vector<Edit> edits{
         {"system/controlDict", "reportInterval: 500", "reportInterval: 0",
          "system/controlDict:8:reportInterval: must be at least 1, not 0"},
-        {"system/controlDict", "endTime: 0.01", "endTime: 0", "system/controlDict:5:endTime: endTime 0 must be after"},
-        {"system/controlDict", "endTime: 0.01", "endTime: .nan", "system/controlDict:5:endTime: expected a finite"},
-        {"system/controlDict", "endTime: 0.01", "endTime: .inf", "system/controlDict:5:endTime: expected a finite"},
-        {"system/controlDict", "deltaT: 5.0e-4", "deltaT: 1e-300", "system/controlDict:6:deltaT: deltaT 1e-300 makes"},
-        {"system/fvSolution", "maxCourant: 5", "maxCourant: .nan", "system/fvSolution:12:projection.maxCourant"},
+        {"system/controlDict", "endTime: 0.01", "endTime: 0",
+         "system/controlDict:5:endTime: endTime 0 must be after"},
+        {"system/controlDict", "endTime: 0.01", "endTime: .nan",
+         "system/controlDict:5:endTime: expected a finite"},
+        {"system/controlDict", "endTime: 0.01", "endTime: .inf",
+         "system/controlDict:5:endTime: expected a finite"},
+        {"system/controlDict", "deltaT: 5.0e-4", "deltaT: 1e-300",
+         "system/controlDict:6:deltaT: deltaT 1e-300 makes"},
+        {"system/fvSolution", "maxCourant: 5", "maxCourant: .nan",
+         "system/fvSolution:12:projection.maxCourant"},
         {"system/fvSchemes", "U\\): linear ", "U): limitedLinearV 2 ",
          "system/fvSchemes:5:divSchemes.div(phi,U): limitedLinearV needs its coefficient k in (0, 1]"},
         {"system/fvSolution", "maxCourant: 5", "rhieChowScale: 0\n  maxCourant: 5",
          "system/fvSolution:12:projection.rhieChowScale"},
         {"system/fvSolution", "fluxInterpolation: consistent",
          "fluxInterpolation: timeStepScaled\n  rhieChowScale: 0.5",
-         "system/fvSolution:12:projection.rhieChowScale: scales the smoothing of `fluxInterpolation: consistent` only"},
+         "system/fvSolution:12:projection.rhieChowScale: scales the smoothing of `fluxInterpolation: "
+         "consistent` only"},
         {"system/fvSolution", "maxCourant: 5", "faceVelocity: cubic\n  maxCourant: 5",
          "system/fvSolution:12:projection.faceVelocity: unknown value 'cubic'"},
         {"system/fvSolution", "maxCourant: 5", "convection: implicit\n  maxCourant: 5",
          "system/fvSolution:12:projection.convection: unknown value 'implicit'"},
         {"system/fvSolution", "maxCourant: 5", "convection: semiImplicit\n  maxCourant: 5",
-         "system/fvSolution:7:solvers.U.solver: 'cholmod' solves symmetric matrices only; `projection.convection: "
+         "system/fvSolution:7:solvers.U.solver: 'cholmod' solves symmetric matrices only; "
+         "`projection.convection: "
          "semiImplicit` makes the velocity matrix non-symmetric (use biCGStab)"},
-        {"0/U", "Um              1.5;", "Um              nan;", "0/U:22:boundaryField.inlet.Um: expected a finite"},
+        {"0/U", "Um              1.5;", "Um              nan;",
+         "0/U:22:boundaryField.inlet.Um: expected a finite"},
     };
     for (const Edit& e : edits) {
         const std::string original = readFile(dir / e.file);

@@ -20,11 +20,15 @@ TEST(DfEvalOutput, RefusesToReplaceWhatTheCaseOwns) {
     fs::copy(dir / "0", dir / "5", fs::copy_options::recursive);
     std::ofstream(parent / "elsewhere.txt") << "keep\n";
 
-    const std::vector<fs::path> precious = {dir / "system/controlDict", dir / "constant/controlProperties",
-                                            dir / "0/U", dir / "5/U", dir / "training/policy",
+    const std::vector<fs::path> precious = {dir / "system/controlDict",
+                                            dir / "constant/controlProperties",
+                                            dir / "0/U",
+                                            dir / "5/U",
+                                            dir / "training/policy",
                                             parent / "elsewhere.txt"};
     for (const fs::path& out : {parent, dir, dir / "training", dir / "constant", dir / "5", dir / "system"}) {
-        const RunResult r = run((binDir / "dfEval").string() + " -case " + dir.string() + " -output " + out.string());
+        const RunResult r =
+            run((binDir / "dfEval").string() + " -case " + dir.string() + " -output " + out.string());
         EXPECT_NE(r.status, 0) << out;
         EXPECT_NE(r.output.find("-output '" + out.string() + "'"), std::string::npos) << r.output;
         for (const fs::path& f : precious)

@@ -21,7 +21,6 @@ using namespace dfdrl::test;
 
 namespace {
 
-
 /// A case folder with system/ and postProcessing/forceCoeffs/0/coefficient.dat sampled every
 /// 0.001 over [0, 10], in the forceCoeffs function object's format; with `jet`, a Qstar_jet1 column
 /// that holds +0.2 over even actions of 0.1 (100 rows) and −0.2 over odd ones.
@@ -76,7 +75,8 @@ std::map<std::string, double> readSummary(const fs::path& file) {
 
 TEST(ForceUtilities, SpectrumFindsTheSheddingStrouhalNumber) {
     const fs::path dir = syntheticCase("spectrum", 3.2, 1.0);
-    const RunResult r = run((binDir / "forceSpectrum").string() + " -case " + dir.string() + " -from 2 -segment 2");
+    const RunResult r =
+        run((binDir / "forceSpectrum").string() + " -case " + dir.string() + " -from 2 -segment 2");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NEAR(numberAfter(r.output, R"(Cl peak: f = [-+0-9.eE]+\s+St =)"), 0.3, 0.002) << r.output;
     EXPECT_NEAR(numberAfter(r.output, R"(Cd peak: f = [-+0-9.eE]+\s+St =)"), 0.6, 0.004) << r.output;
@@ -137,7 +137,8 @@ TEST(ForceUtilities, SummaryReportsMomentsStrouhalAndDragReduction) {
 
     // The baseline as another case folder (C_D = 4 on average).
     const fs::path baseline = syntheticCase("summaryBaseline", 4.0, 1.2);
-    r = run((binDir / "forceSummary").string() + " -case " + dir.string() + " -from 2 -baseline " + baseline.string());
+    r = run((binDir / "forceSummary").string() + " -case " + dir.string() + " -from 2 -baseline " +
+            baseline.string());
     ASSERT_EQ(r.status, 0) << r.output;
     s = readSummary(dir / "postProcessing/forceCoeffs/forceSummary.dat");
     EXPECT_NEAR(s["baselineMeanCd"], 4.0, 1e-5);
@@ -147,7 +148,8 @@ TEST(ForceUtilities, SummaryReportsMomentsStrouhalAndDragReduction) {
     r = run((binDir / "forceSummary").string() + " -case " + dir.string() + " -baseline " +
             (baseline / "postProcessing/forceCoeffs/0/coefficient.dat").string());
     ASSERT_EQ(r.status, 0) << r.output;
-    EXPECT_NEAR(readSummary(dir / "postProcessing/forceCoeffs/forceSummary.dat")["dragReduction"], 20.0, 1e-3);
+    EXPECT_NEAR(readSummary(dir / "postProcessing/forceCoeffs/forceSummary.dat")["dragReduction"], 20.0,
+                1e-3);
 }
 
 TEST(ForceUtilities, SummaryOfTheActuatorsOncePerAction) {
@@ -174,7 +176,8 @@ TEST(ForceUtilities, MissingHistoryIsAnErrorNamingTheFile) {
     for (const std::string app : {"forceSpectrum", "forceSummary"}) {
         const RunResult r = run((binDir / app).string() + " -case " + dir.string());
         EXPECT_NE(r.status, 0) << app << ": " << r.output;
-        EXPECT_NE(r.output.find((dir / "postProcessing/forceCoeffs/0/coefficient.dat").string()), std::string::npos)
+        EXPECT_NE(r.output.find((dir / "postProcessing/forceCoeffs/0/coefficient.dat").string()),
+                  std::string::npos)
             << app << ": " << r.output;
     }
 }

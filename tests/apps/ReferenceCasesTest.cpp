@@ -32,19 +32,22 @@ TEST(ReferenceCases, CommittedResultsHaveTheSettingsTheirCasesGiveNow) {
         // the tutorial the case is made from, as its Allrun names it to runSweep.sh (Re100 without a name)
         std::smatch tutorial;
         const std::string allrun = readFile(c / "Allrun");
-        ASSERT_TRUE(std::regex_search(allrun, tutorial, std::regex(R"re(runSweep\.sh" "\$\(dirname "\$0"\)" ?(Re[0-9]+)?)re")))
+        ASSERT_TRUE(std::regex_search(allrun, tutorial,
+                                      std::regex(R"re(runSweep\.sh" "\$\(dirname "\$0"\)" ?(Re[0-9]+)?)re")))
             << allrun;
         const fs::path copy = root / c.filename();
         fs::create_directories(copy);
         for (const char* part : {"overrides", "results"})
             fs::copy(c / part, copy / part, fs::copy_options::recursive);
-        const RunResult r = run((source / "cases/prepareRun.sh").string() + " -dictionariesOnly " + copy.string() +
-                                " " + tutorial[1].str() + " && " + (source / "cases/sweepResults.sh").string() +
-                                " restore " + copy.string() + " && " + (binDir / "probeSweep").string() + " -case " +
-                                (copy / "run").string() + " -collect -noBanner");
+        const RunResult r =
+            run((source / "cases/prepareRun.sh").string() + " -dictionariesOnly " + copy.string() + " " +
+                tutorial[1].str() + " && " + (source / "cases/sweepResults.sh").string() + " restore " +
+                copy.string() + " && " + (binDir / "probeSweep").string() + " -case " +
+                (copy / "run").string() + " -collect -noBanner");
         ASSERT_EQ(r.status, 0) << r.output;
         // every committed entry is an entry of the sweep now, and tabulated
-        EXPECT_NE(r.output.find("probeSweep: " + std::to_string(committed) + " of "), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("probeSweep: " + std::to_string(committed) + " of "), std::string::npos)
+            << r.output;
         ++cases;
     }
     EXPECT_GE(cases, 5) << "the reference cases with committed results were not found";

@@ -24,16 +24,20 @@ namespace {
 /// Runs the tutorial with `preset` to `endTime` and returns the statistics over t >= from.
 ForceStatistics runSchaeferTurek(const std::string& preset, double endTime, double from) {
     // per process: two checkouts (or worktrees) may run this test at once
-    const fs::path dir = fs::temp_directory_path() / ("dfdrl_st96_" + preset + "_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("dfdrl_st96_" + preset + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(re100Tutorial, dir, fs::copy_options::recursive);
-    EXPECT_EQ(std::system(((dir / "Allclean").string() + " > /dev/null 2>&1").c_str()), 0); // run in place before?
+    EXPECT_EQ(std::system(((dir / "Allclean").string() + " > /dev/null 2>&1").c_str()),
+              0); // run in place before?
     substituteInFile(dir / "system/cylinderMeshDict", "preset: gridII", "preset: " + preset);
     substituteInFile(dir / "system/controlDict", "endTime: 8", "endTime: " + std::to_string(endTime));
     substituteInFile(dir / "system/controlDict", "writeInterval: 1 ", "writeInterval: 100 ");
     const std::string quiet = " > " + (dir / "log").string() + " 2>&1";
-    EXPECT_EQ(std::system(((binDir / "cylinderMesh").string() + " -case " + dir.string() + quiet).c_str()), 0);
-    EXPECT_EQ(std::system(((binDir / "cylinderFoamDRL").string() + " -case " + dir.string() + quiet).c_str()), 0)
+    EXPECT_EQ(std::system(((binDir / "cylinderMesh").string() + " -case " + dir.string() + quiet).c_str()),
+              0);
+    EXPECT_EQ(std::system(((binDir / "cylinderFoamDRL").string() + " -case " + dir.string() + quiet).c_str()),
+              0)
         << readFile(dir / "log");
 
     std::vector<double> t, cd, cl;

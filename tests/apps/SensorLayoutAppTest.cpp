@@ -55,7 +55,8 @@ TEST(SensorLayoutApp, WritesTheTableAndThePicture) {
     const std::string svg = readFile(dir / "postProcessing/sensorLayout/sensors.svg");
     EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
     EXPECT_EQ(count(svg, "<circle"), 4u);
-    EXPECT_NE(svg.find("<title>surface3 (0.240451 0.170611 0) surface p theta 216</title>"), std::string::npos);
+    EXPECT_NE(svg.find("<title>surface3 (0.240451 0.170611 0) surface p theta 216</title>"),
+              std::string::npos);
     EXPECT_NE(svg.find("<title>jet1</title>"), std::string::npos);
     EXPECT_NE(svg.find("</svg>\n"), std::string::npos);
 }

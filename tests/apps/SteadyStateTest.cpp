@@ -25,9 +25,10 @@ struct SteadyResult {
 SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpolation,
                        const std::string& rhieChowScale = "", bool semiImplicit = false) {
     RunResult mesher;
-    const fs::path dir = coarseTutorialCopy("steady_" + fluxInterpolation + rhieChowScale + "_" + deltaT +
-                                                (semiImplicit ? "_semiImplicit_" : "_") + std::to_string(::getpid()),
-                                            mesher);
+    const fs::path dir =
+        coarseTutorialCopy("steady_" + fluxInterpolation + rhieChowScale + "_" + deltaT +
+                               (semiImplicit ? "_semiImplicit_" : "_") + std::to_string(::getpid()),
+                           mesher);
     EXPECT_EQ(mesher.status, 0) << mesher.output;
     substituteInFile(dir / "0/U", "Um              1.5;", "Um              0.3;");
     substituteInFile(dir / "system/controlDict", "magUInf: 1 ", "magUInf: 0.2 ");
@@ -35,11 +36,14 @@ SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpo
                      "endTime: 60\nstopAt: steadyState\nsteadyState:\n  tolerance: 1.0e-7\n");
     substituteInFile(dir / "system/controlDict", "deltaT: 5.0e-4", "deltaT: " + deltaT);
     substituteInFile(dir / "system/controlDict", "writeInterval: 1 ", "writeInterval: 100 ");
-    substituteInFile(dir / "system/fvSolution", "fluxInterpolation: consistent", "fluxInterpolation: " + fluxInterpolation);
+    substituteInFile(dir / "system/fvSolution", "fluxInterpolation: consistent",
+                     "fluxInterpolation: " + fluxInterpolation);
     if (!rhieChowScale.empty())
-        substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "rhieChowScale: " + rhieChowScale + "\n  maxCourant: 5");
+        substituteInFile(dir / "system/fvSolution", "maxCourant: 5",
+                         "rhieChowScale: " + rhieChowScale + "\n  maxCourant: 5");
     if (semiImplicit) {
-        substituteInFile(dir / "system/fvSolution", "maxCourant: 5", "convection: semiImplicit\n  maxCourant: 5");
+        substituteInFile(dir / "system/fvSolution", "maxCourant: 5",
+                         "convection: semiImplicit\n  maxCourant: 5");
         substituteInFile(dir / "system/fvSolution", "  U:\n    solver: cholmod\n    ordering: amd",
                          "  U:\n    solver: biCGStab\n    tolerance: 1e-10");
     }
@@ -64,8 +68,8 @@ SteadyResult steadyRun(const std::string& deltaT, const std::string& fluxInterpo
 
 TEST(SteadyState, ForcesDoNotDependOnTheTimeStep) {
     const SteadyResult a = steadyRun("4.0e-3", "consistent"), b = steadyRun("2.0e-3", "consistent");
-    std::printf("steady at t = %g (dt 4e-3) and t = %g (dt 2e-3): Cd %.8f / %.8f, Cl %.8f / %.8f\n", a.time, b.time,
-                a.cd, b.cd, a.cl, b.cl);
+    std::printf("steady at t = %g (dt 4e-3) and t = %g (dt 2e-3): Cd %.8f / %.8f, Cl %.8f / %.8f\n", a.time,
+                b.time, a.cd, b.cd, a.cl, b.cl);
     EXPECT_LT(a.time, 60.0); // stopped when steady, not at endTime
     EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
     EXPECT_NEAR(a.cl, b.cl, 2e-6 * a.cd);
@@ -75,7 +79,8 @@ TEST(SteadyState, ForcesDoNotDependOnTheTimeStep) {
 // it reaches the explicit run's steady forces.
 TEST(SteadyState, SemiImplicitConvectionReachesTheSameSteadyState) {
     const SteadyResult a = steadyRun("4.0e-3", "consistent"), b = steadyRun("1.6e-2", "consistent", "", true);
-    std::printf("steady, explicit dt 4e-3 (t = %g) / semi-implicit dt 1.6e-2 (t = %g): Cd %.8f / %.8f, Cl %.8f / %.8f\n",
+    std::printf("steady, explicit dt 4e-3 (t = %g) / semi-implicit dt 1.6e-2 (t = %g): Cd %.8f / %.8f, Cl "
+                "%.8f / %.8f\n",
                 a.time, b.time, a.cd, b.cd, a.cl, b.cl);
     EXPECT_LT(b.time, 60.0);
     EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
@@ -84,10 +89,11 @@ TEST(SteadyState, SemiImplicitConvectionReachesTheSameSteadyState) {
 
 // Less smoothing (a quarter of τ RC) moves the steady state, but it stays free of Δt.
 TEST(SteadyState, AScaledSmoothingStaysFreeOfTheTimeStep) {
-    const SteadyResult a = steadyRun("4.0e-3", "consistent", "0.25"), b = steadyRun("2.0e-3", "consistent", "0.25");
+    const SteadyResult a = steadyRun("4.0e-3", "consistent", "0.25"),
+                       b = steadyRun("2.0e-3", "consistent", "0.25");
     const SteadyResult full = steadyRun("4.0e-3", "consistent");
-    std::printf("rhieChowScale 0.25, dt 4e-3 / 2e-3: Cd %.8f / %.8f, Cl %.8f / %.8f (scale 1: Cd %.8f)\n", a.cd, b.cd,
-                a.cl, b.cl, full.cd);
+    std::printf("rhieChowScale 0.25, dt 4e-3 / 2e-3: Cd %.8f / %.8f, Cl %.8f / %.8f (scale 1: Cd %.8f)\n",
+                a.cd, b.cd, a.cl, b.cl, full.cd);
     EXPECT_NEAR(a.cd, b.cd, 2e-6 * a.cd);
     EXPECT_NEAR(a.cl, b.cl, 2e-6 * a.cd);
     EXPECT_GT(std::abs(a.cd - full.cd), 1e-4 * a.cd); // the key does reach the solver

@@ -20,7 +20,8 @@ Means runFromDeveloped(const std::string& name, const std::string& controller) {
     substituteInFile(dir / "constant/controlProperties", "  type: none[^\n]*", controller);
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     EXPECT_EQ(r.status, 0) << r.output;
-    const ForceHistory h = ForceHistory::readFile(dir / "postProcessing/forceCoeffs/4/coefficient.dat").window(4.5, 5.5);
+    const ForceHistory h =
+        ForceHistory::readFile(dir / "postProcessing/forceCoeffs/4/coefficient.dat").window(4.5, 5.5);
     Means m;
     for (std::size_t i = 0; i < h.size(); ++i) {
         m.cd += h.column("Cd")[i] / h.size();

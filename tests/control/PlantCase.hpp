@@ -18,7 +18,8 @@ namespace dfdrl::test {
 /// A coarse meshed copy of the tutorial, named per process (ctest runs tests side by side).
 inline std::filesystem::path copyOfCoarseTutorial(const std::string& name) {
     RunResult mesh;
-    const std::filesystem::path dir = coarseTutorialCopy("plant_" + name + "_" + std::to_string(::getpid()), mesh);
+    const std::filesystem::path dir =
+        coarseTutorialCopy("plant_" + name + "_" + std::to_string(::getpid()), mesh);
     if (mesh.status != 0)
         throw std::runtime_error("cylinderMesh failed:\n" + mesh.output);
     return dir;
@@ -60,7 +61,8 @@ inline const std::filesystem::path& developedCase() {
 /// A fresh copy of the developed case (tests that run from it must not share outputs).
 inline std::filesystem::path copyOfDevelopedCase(const std::string& name) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("dfdrl_plant_" + name + "_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("dfdrl_plant_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(developedCase(), dir, fs::copy_options::recursive);
     fs::remove(dir / "developed.complete");

@@ -16,7 +16,7 @@ using namespace dfdrl;
 namespace fs = std::filesystem;
 
 TEST(Reward, IsBaselineMinusMeanDragMinusWeightedMeanLift) {
-    const std::vector<double> cd{3.0, 3.1, 3.2, 3.1}; // mean 3.1
+    const std::vector<double> cd{3.0, 3.1, 3.2, 3.1};    // mean 3.1
     const std::vector<double> cl{-0.5, 0.1, -0.3, -0.1}; // mean −0.2
     RewardSettings s{3.2, 0.1};
     EXPECT_NEAR(dragReward(s, cd, cl), 3.2 - 3.1 - 0.1 * 0.2, 1e-14);
@@ -29,10 +29,10 @@ TEST(Reward, IsBaselineMinusMeanDragMinusWeightedMeanLift) {
 namespace {
 /// A force file like forceCoeffs writes, with Cd = 3.2 + 0.05 sin(2·2πft) and Cl = sin(2πft).
 /// C_D, C_L at t = 0, 5e-4, …, t1 from `forces(t)`.
-template <typename Forces>
-ForceHistory forceHistoryOf(double t1, Forces forces) {
+template <typename Forces> ForceHistory forceHistoryOf(double t1, Forces forces) {
     // One file per process: ctest runs the tests of this file side by side.
-    const fs::path file = fs::temp_directory_path() / ("dfdrl_reward_coefficient_" + std::to_string(getpid()) + ".dat");
+    const fs::path file =
+        fs::temp_directory_path() / ("dfdrl_reward_coefficient_" + std::to_string(getpid()) + ".dat");
     std::ofstream out(file);
     out << "# Force coefficients\n# Time\tCd\tCl\n";
     const double dt = 5e-4;
@@ -74,7 +74,8 @@ TEST(Reward, BaselineOfAFlowThatIsNeitherPeriodicNorSteadyIsRefused) {
         baselineDrag(h, 1.0, 2.0);
         FAIL() << "expected an InputError";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("neither periodic nor steady in [1, 2]"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("neither periodic nor steady in [1, 2]"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("from 4.9 to 4.8"), std::string::npos) << e.what();
     }
 }

@@ -222,11 +222,13 @@ TEST(DrlApplications, AStateOfAnotherPlantIsRefused) {
 
     substituteInFile(dir / "0/U", "Um              1.5;", "Um              1.2;");
     for (const char* application : {"dfTrain", "dfEval"}) {
-        r = app(application, dir, std::string(application) == "dfEval" ? "-policy " + (dir / "trained/policy").string() : "");
+        r = app(application, dir,
+                std::string(application) == "dfEval" ? "-policy " + (dir / "trained/policy").string() : "");
         EXPECT_NE(r.status, 0) << application;
-        EXPECT_NE(r.output.find("0/U:22:boundaryField.inlet.Um: '1.2', but the state this run starts from was "
-                                "computed with '1.5'"),
-                  std::string::npos)
+        EXPECT_NE(
+            r.output.find("0/U:22:boundaryField.inlet.Um: '1.2', but the state this run starts from was "
+                          "computed with '1.5'"),
+            std::string::npos)
             << application << ": " << r.output;
     }
     substituteInFile(dir / "0/U", "Um              1.2;", "Um              1.5;");

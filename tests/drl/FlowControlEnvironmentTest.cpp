@@ -109,7 +109,8 @@ TEST(FlowControlEnvironment, ZeroActionContinuesTheUncontrolledRun) {
     substituteInFile(dir / "system/controlDict", "endTime: 4", "endTime: 4.025");
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     ASSERT_EQ(r.status, 0) << r.output;
-    const ForceHistory h = ForceHistory::readFile(dir / "postProcessing/forceCoeffs/4/coefficient.dat").window(4.0001, 5);
+    const ForceHistory h =
+        ForceHistory::readFile(dir / "postProcessing/forceCoeffs/4/coefficient.dat").window(4.0001, 5);
     ASSERT_EQ(h.size(), 50u);
     double cd = 0, cl = 0;
     for (std::size_t i = 0; i < h.size(); ++i) {
@@ -123,7 +124,8 @@ TEST(FlowControlEnvironment, ZeroActionContinuesTheUncontrolledRun) {
     EXPECT_NEAR(step.info.at("Cl"), cl, 1e-9);
     EXPECT_NEAR(step.info.at("time"), 4.025, 1e-12);
     EXPECT_EQ(step.info.at("Qstar"), 0.0);
-    EXPECT_NEAR(step.reward, env.baselineDrag() - step.info.at("Cd") - 0.1 * std::abs(step.info.at("Cl")), 1e-12);
+    EXPECT_NEAR(step.reward, env.baselineDrag() - step.info.at("Cd") - 0.1 * std::abs(step.info.at("Cl")),
+                1e-12);
 }
 
 TEST(FlowControlEnvironment, ActionsAreScaledSmoothedAndTheEpisodeEnds) {
@@ -173,7 +175,8 @@ TEST(FlowControlEnvironment, BaselineWindowBeforeTheStoredRunsStartIsRefused) {
     const fs::path dir = copyOfDevelopedCase("longWindow");
     substituteInFile(dir / "constant/controlProperties", "baselineWindow: 2 ", "baselineWindow: 100 ");
     const std::string m = errorOf([&] { FlowControlEnvironment env(dir); });
-    EXPECT_NE(m.find("controlProperties:" + std::to_string(windowLine(dir)) + ":environment.baselineWindow: the "
+    EXPECT_NE(m.find("controlProperties:" + std::to_string(windowLine(dir)) +
+                     ":environment.baselineWindow: the "
                      "window [-96, 4] reaches before the start of the stored run at t = 0"),
               std::string::npos)
         << m;
@@ -191,7 +194,9 @@ fs::path caseWithRewardWindow(const std::string& name, const std::string& window
     return dir;
 }
 
-double expectedReward(double baseline, double cd, double cl) { return baseline - cd - 0.1 * std::abs(cl); }
+double expectedReward(double baseline, double cd, double cl) {
+    return baseline - cd - 0.1 * std::abs(cl);
+}
 
 } // namespace
 
@@ -206,7 +211,8 @@ TEST(FlowControlEnvironment, RewardWindowOfTwoActionsReachesBackIntoTheStoredRun
     // and the first action's with the stored run's last 50 steps before t = 4.
     EXPECT_EQ(a.cd, b.cd);
     EXPECT_EQ(a.cl, b.cl);
-    const ForceHistory before = ForceHistory::readFunctionObject(plantCase()).window(3.975 + 1e-9, 4.0 + 1e-9);
+    const ForceHistory before =
+        ForceHistory::readFunctionObject(plantCase()).window(3.975 + 1e-9, 4.0 + 1e-9);
     ASSERT_EQ(before.size(), 50u);
     double cd0 = 0, cl0 = 0;
     for (std::size_t i = 0; i < before.size(); ++i) {
@@ -216,8 +222,8 @@ TEST(FlowControlEnvironment, RewardWindowOfTwoActionsReachesBackIntoTheStoredRun
     const double base = twoActions.baselineDrag();
     EXPECT_NEAR(b.rewards[0], expectedReward(base, 0.5 * (cd0 + b.cd[0]), 0.5 * (cl0 + b.cl[0])), 1e-12);
     for (std::size_t k = 1; k < 3; ++k)
-        EXPECT_NEAR(b.rewards[k], expectedReward(base, 0.5 * (b.cd[k - 1] + b.cd[k]), 0.5 * (b.cl[k - 1] + b.cl[k])),
-                    1e-12)
+        EXPECT_NEAR(b.rewards[k],
+                    expectedReward(base, 0.5 * (b.cd[k - 1] + b.cd[k]), 0.5 * (b.cl[k - 1] + b.cl[k])), 1e-12)
             << "action " << k;
     EXPECT_NE(a.rewards, b.rewards);
     // A reset starts the window again from the stored run.
@@ -233,15 +239,18 @@ TEST(FlowControlEnvironment, RewardWindowOfAnActionIsThePapersReward) {
 TEST(FlowControlEnvironment, BadRewardWindowsNameFileLineAndKey) {
     const fs::path odd = caseWithRewardWindow("oddRewardWindow", "0.0251");
     std::string m = errorOf([&] { FlowControlEnvironment env(odd); });
-    EXPECT_NE(m.find("controlProperties:22:environment.rewardWindow: rewardWindow 0.0251 is not a whole number of "
-                     "time steps of 0.0005"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find("controlProperties:22:environment.rewardWindow: rewardWindow 0.0251 is not a whole number of "
+               "time steps of 0.0005"),
+        std::string::npos)
         << m;
     // the stored run holds 8 000 steps' forces before t = 4
     const fs::path longer = caseWithRewardWindow("longRewardWindow", "5");
     m = errorOf([&] { FlowControlEnvironment env(longer); });
-    EXPECT_NE(m.find("controlProperties:22:environment.rewardWindow: rewardWindow 5 averages the last 10000 samples"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find(
+            "controlProperties:22:environment.rewardWindow: rewardWindow 5 averages the last 10000 samples"),
+        std::string::npos)
         << m;
     EXPECT_NE(m.find("coefficient.dat"), std::string::npos) << m;
 }

@@ -75,8 +75,9 @@ const char* const referenceBuild = "build 12.2.0 avx512f 1 fma 1";
 std::optional<std::string> otherBuild() {
     if (buildFingerprint() == referenceBuild)
         return std::nullopt;
-    return fmt::format("the reference was measured by '{}', this is '{}': its last bits need not be this build's",
-                       referenceBuild, buildFingerprint());
+    return fmt::format(
+        "the reference was measured by '{}', this is '{}': its last bits need not be this build's",
+        referenceBuild, buildFingerprint());
 }
 
 } // namespace

@@ -6,10 +6,10 @@
 #include <map>
 
 #include "../control/PlantCase.hpp"
-#include "drl/ProbeSweep.hpp"
-#include "rl/AgentProperties.hpp"
-#include "postProcessing/ForceSummary.hpp"
 #include "core/Version.hpp"
+#include "drl/ProbeSweep.hpp"
+#include "postProcessing/ForceSummary.hpp"
+#include "rl/AgentProperties.hpp"
 
 #include <thread>
 
@@ -24,7 +24,8 @@ fs::path sweepCase(const std::string& name, const std::string& sweep) {
     const fs::path dir = copyOfDevelopedCase(name);
     substituteInFile(dir / "constant/controlProperties", "actionsPerEpisode: 100", "actionsPerEpisode: 3");
     std::ofstream(dir / "constant/agentProperties")
-        << "state: {type: dynamicFeature, history: 3}\nsac: {actorHidden: [8, 8], criticHidden: [8, 8], batchSize: 4, "
+        << "state: {type: dynamicFeature, history: 3}\nsac: {actorHidden: [8, 8], criticHidden: [8, 8], "
+           "batchSize: 4, "
            "warmupSteps: 3}\ntraining: {episodes: 2, seed: 5}\n";
     std::ofstream(dir / "system/probeSweepDict") << sweep;
     return dir;
@@ -43,8 +44,9 @@ std::size_t summaryRows(const fs::path& dir) {
     return rows;
 }
 
-const char* reducedSweep = "layouts:\n  - {layout: L_III, theta: [60, 150]}\nstates: [dynamicFeature, vanilla]\n"
-                           "parallel: 2\nevaluationActions: 3\n";
+const char* reducedSweep =
+    "layouts:\n  - {layout: L_III, theta: [60, 150]}\nstates: [dynamicFeature, vanilla]\n"
+    "parallel: 2\nevaluationActions: 3\n";
 
 } // namespace
 
@@ -54,7 +56,8 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(summaryRows(dir), 4u) << readFile(dir / "sweep/summary.dat");
     const fs::path sub = dir / "sweep/L_III-theta150-vanilla-seed5";
-    EXPECT_NE(readFile(dir / "sweep/summary.dat").find("L_III-theta150-vanilla-seed5\tL_III\ttheta 150\tvanilla\t5"),
+    EXPECT_NE(readFile(dir / "sweep/summary.dat")
+                  .find("L_III-theta150-vanilla-seed5\tL_III\ttheta 150\tvanilla\t5"),
               std::string::npos);
     // The row carries dfEval's lift and the jets' change between actions, from the entry's forceSummary.dat.
     {
@@ -81,19 +84,22 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
     EXPECT_NE(readFile(sub / "log.dfTrain").find("vanilla"), std::string::npos);
     // Two trainings at a time share the cores: each agent updates on half of them.
     const int half = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / 2);
-    EXPECT_NE(r.output.find(fmt::format("2 at a time, {} thread(s) per agent update", half)), std::string::npos)
+    EXPECT_NE(r.output.find(fmt::format("2 at a time, {} thread(s) per agent update", half)),
+              std::string::npos)
         << r.output;
-    EXPECT_NE(readFile(sub / "log.dfTrain").find(fmt::format(", {} thread(s) per update", half)), std::string::npos)
+    EXPECT_NE(readFile(sub / "log.dfTrain").find(fmt::format(", {} thread(s) per update", half)),
+              std::string::npos)
         << readFile(sub / "log.dfTrain");
     // Its results folder is complete on its own: numbers, curves, policy, dfEval's summary, settings.
-    for (const char* file : {"result.dat", "learningCurve.dat", "policy", "forceSummary.dat", "psd.dat", "log.dfEval",
-                             "settings/constant/agentProperties", "settings/constant/sensorProperties",
-                             "settings/system/controlDict"})
+    for (const char* file : {"result.dat", "learningCurve.dat", "policy", "forceSummary.dat", "psd.dat",
+                             "log.dfEval", "settings/constant/agentProperties",
+                             "settings/constant/sensorProperties", "settings/system/controlDict"})
         EXPECT_TRUE(fs::exists(sub / "results" / file)) << file;
     EXPECT_NE(readFile(sub / "results/result.dat").find("state: vanilla"), std::string::npos);
     // and says which code made it
-    EXPECT_NE(readFile(sub / "results/result.dat").find(std::string("build: \"") + dfdrl::buildVersion() + "\""),
-              std::string::npos);
+    EXPECT_NE(
+        readFile(sub / "results/result.dat").find(std::string("build: \"") + dfdrl::buildVersion() + "\""),
+        std::string::npos);
 
     // A second run has nothing to do; an entry without its result resumes from its checkpoint.
     r = probeSweep(dir);
@@ -111,7 +117,8 @@ TEST(ProbeSweep, ReducedSweepTrainsEvaluatesAndTabulatesEveryEntry) {
 }
 
 TEST(ProbeSweep, EntriesRunApartAndCollectedGiveTheLocalSweepsSummary) {
-    const char* sweep = "layouts:\n  - {layout: L_III, theta: [60, 150]}\nparallel: 2\nevaluationActions: 3\n";
+    const char* sweep =
+        "layouts:\n  - {layout: L_III, theta: [60, 150]}\nparallel: 2\nevaluationActions: 3\n";
     const fs::path local = sweepCase("local", sweep);
     const fs::path first = sweepCase("first", sweep), second = sweepCase("second", sweep);
     const fs::path collected = sweepCase("collected", sweep);
@@ -124,8 +131,9 @@ TEST(ProbeSweep, EntriesRunApartAndCollectedGiveTheLocalSweepsSummary) {
     ASSERT_EQ(r.status, 0) << r.output;
     // Each entry in its own copy of the case (two machines): the first as machine 1 of 2 of
     // etc/slurm/probeSweepHosts.sh (which runs -entry 1), the other by name.
-    r = run("PATH=" + binDir.string() + ":$PATH " + (fs::path(DFDRL_SOURCE_DIR) / "etc/slurm/probeSweepHosts.sh").string() +
-            " " + first.string() + " 1 2");
+    r = run("PATH=" + binDir.string() + ":$PATH " +
+            (fs::path(DFDRL_SOURCE_DIR) / "etc/slurm/probeSweepHosts.sh").string() + " " + first.string() +
+            " 1 2");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("L_III-theta60-DF-seed5"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("L_III-theta150-DF-seed5"), std::string::npos) << r.output;
@@ -138,9 +146,11 @@ TEST(ProbeSweep, EntriesRunApartAndCollectedGiveTheLocalSweepsSummary) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("missing: L_III-theta60-DF-seed5"), std::string::npos) << r.output;
     EXPECT_EQ(summaryRows(collected), 0u);
-    for (const auto& [from, entry] : {std::pair{first, "L_III-theta60-DF-seed5"}, {second, "L_III-theta150-DF-seed5"}}) {
+    for (const auto& [from, entry] :
+         {std::pair{first, "L_III-theta60-DF-seed5"}, {second, "L_III-theta150-DF-seed5"}}) {
         fs::create_directories(collected / "sweep" / entry);
-        fs::copy(from / "sweep" / entry / "results", collected / "sweep" / entry / "results", fs::copy_options::recursive);
+        fs::copy(from / "sweep" / entry / "results", collected / "sweep" / entry / "results",
+                 fs::copy_options::recursive);
     }
     r = probeSweep(collected, "-collect");
     ASSERT_EQ(r.status, 0) << r.output;
@@ -161,12 +171,14 @@ TEST(ProbeSweep, EntriesRunApartAndCollectedGiveTheLocalSweepsSummary) {
     fs::remove_all(collected / "sweep/L_III-theta150-DF-seed5");
     r = probeSweep(collected, "-entry L_III-theta150-DF-seed5");
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.output.find("sweep entry L_III-theta60-DF-seed5 has other settings"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("sweep entry L_III-theta60-DF-seed5 has other settings"), std::string::npos)
+        << r.output;
     EXPECT_FALSE(fs::exists(collected / "sweep/L_III-theta150-DF-seed5/training")) << "it trained first";
 
     r = probeSweep(collected, "-entry L_III-theta90-DF-seed5");
     EXPECT_NE(r.status, 0);
-    EXPECT_NE(r.output.find("its entries are: L_III-theta60-DF-seed5, L_III-theta150-DF-seed5"), std::string::npos)
+    EXPECT_NE(r.output.find("its entries are: L_III-theta60-DF-seed5, L_III-theta150-DF-seed5"),
+              std::string::npos)
         << r.output;
     r = probeSweep(collected, "-entry 3");
     EXPECT_NE(r.status, 0);
@@ -195,9 +207,10 @@ TEST(ProbeSweep, BadSweepsNameTheDictionaryLine) {
 
 TEST(ProbeSweep, LayoutItemsNarrowTheStatesAndRepeats) {
     // the sensor study's shape: L_III with DF only and two seeds at one angle, the rest of the sweep's
-    const fs::path dir = sweepCase("itemSettings", "layouts:\n  - {layout: L_III, theta: [150], repeats: 2, "
-                                                   "states: [dynamicFeature]}\n  - {layout: L_II, N: [4, 8]}\n"
-                                                   "states: [dynamicFeature, vanilla]\n");
+    const fs::path dir =
+        sweepCase("itemSettings", "layouts:\n  - {layout: L_III, theta: [150], repeats: 2, "
+                                  "states: [dynamicFeature]}\n  - {layout: L_II, N: [4, 8]}\n"
+                                  "states: [dynamicFeature, vanilla]\n");
     const RunResult r = probeSweep(dir, "-list -noBanner");
     ASSERT_EQ(r.status, 0) << r.output;
     std::vector<std::string> names;
@@ -205,10 +218,11 @@ TEST(ProbeSweep, LayoutItemsNarrowTheStatesAndRepeats) {
     for (std::string line; std::getline(in, line);) // number, name, status: tab-separated
         names.push_back(line.substr(line.find('\t') + 1, line.rfind('\t') - line.find('\t') - 1));
     EXPECT_EQ(names, (std::vector<std::string>{"L_III-theta150-DF-seed5", "L_III-theta150-DF-seed6",
-                                                "L_II-N4-DF-seed5", "L_II-N4-vanilla-seed5", "L_II-N8-DF-seed5",
-                                                "L_II-N8-vanilla-seed5"}));
+                                               "L_II-N4-DF-seed5", "L_II-N4-vanilla-seed5",
+                                               "L_II-N8-DF-seed5", "L_II-N8-vanilla-seed5"}));
 
-    fs::path bad = sweepCase("itemBadState", "layouts:\n  - {layout: L_I}\n  - {layout: L_II, N: 4, states: [df]}\n");
+    fs::path bad =
+        sweepCase("itemBadState", "layouts:\n  - {layout: L_I}\n  - {layout: L_II, N: 4, states: [df]}\n");
     RunResult e = probeSweep(bad, "-list");
     EXPECT_NE(e.status, 0);
     EXPECT_NE(e.output.find("probeSweepDict:3"), std::string::npos) << e.output;
@@ -223,14 +237,15 @@ TEST(ProbeSweep, LayoutItemsNarrowTheStatesAndRepeats) {
 
 TEST(ProbeSweep, ListValuedKeysOfAPatchProbeLayoutAreNotSwept) {
     // patches, points and names are lists of the one layout, as wallPatches and centre are
-    const fs::path dir =
-        sweepCase("patchProbes", "layouts:\n  - {layout: patchProbes, patches: [cylinder], points: [[0.25, 0.2, 0], "
-                                 "[0.15, 0.2, 0]], names: [rear, front]}\n  - {layout: L_III, theta: [150, 160]}\n");
+    const fs::path dir = sweepCase(
+        "patchProbes", "layouts:\n  - {layout: patchProbes, patches: [cylinder], points: [[0.25, 0.2, 0], "
+                       "[0.15, 0.2, 0]], names: [rear, front]}\n  - {layout: L_III, theta: [150, 160]}\n");
     const dfdrl::SweepPlan plan = dfdrl::SweepPlan::read(dir);
     ASSERT_EQ(plan.entries.size(), 3u);
     EXPECT_EQ(plan.entries[0].name, "patchProbes-DF-seed5");
     EXPECT_EQ(plan.entries[0].parameter, "");
-    EXPECT_NE(plan.entries[0].sensorYaml.find("names: [rear, front]"), std::string::npos) << plan.entries[0].sensorYaml;
+    EXPECT_NE(plan.entries[0].sensorYaml.find("names: [rear, front]"), std::string::npos)
+        << plan.entries[0].sensorYaml;
     EXPECT_EQ(plan.entries[2].name, "L_III-theta160-DF-seed5");
     fs::remove_all(dir);
 }
@@ -243,7 +258,8 @@ TEST(ProbeSweep, AgentKeysOfTheSweepAreLaidOverEveryEntrysAgentProperties) {
     RunResult r = probeSweep(dir);
     ASSERT_EQ(r.status, 0) << r.output;
     const fs::path sub = dir / "sweep/L_III-theta150-DF-seed5";
-    const dfdrl::rl::AgentProperties written = dfdrl::rl::AgentProperties::readFile(sub / "constant/agentProperties");
+    const dfdrl::rl::AgentProperties written =
+        dfdrl::rl::AgentProperties::readFile(sub / "constant/agentProperties");
     EXPECT_TRUE(written.sac.autoAlpha);
     EXPECT_DOUBLE_EQ(written.sac.alpha, 0.05);
     EXPECT_EQ(written.sac.batchSize, 4); // the case's other keys are kept
@@ -257,17 +273,20 @@ TEST(ProbeSweep, AgentKeysOfTheSweepAreLaidOverEveryEntrysAgentProperties) {
     EXPECT_NE(r.output.find("sac.alpha: 0.05 against 0.1"), std::string::npos) << r.output;
 
     // A typo in it, and a key the sweep sets per entry, are refused with the line of agent:.
-    fs::path bad = sweepCase("agentTypo", "layouts:\n  - {layout: L_III, theta: [150]}\nagent:\n  sac: {autoAlfa: true}\n");
+    fs::path bad = sweepCase(
+        "agentTypo", "layouts:\n  - {layout: L_III, theta: [150]}\nagent:\n  sac: {autoAlfa: true}\n");
     r = probeSweep(bad, "-list");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("probeSweepDict:3"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("autoAlfa"), std::string::npos) << r.output;
     fs::remove_all(bad);
-    bad = sweepCase("agentEpisodes", "layouts:\n  - {layout: L_III, theta: [150]}\nagent:\n  training: {episodes: 5}\n");
+    bad = sweepCase("agentEpisodes",
+                    "layouts:\n  - {layout: L_III, theta: [150]}\nagent:\n  training: {episodes: 5}\n");
     r = probeSweep(bad, "-list");
     EXPECT_NE(r.status, 0);
     EXPECT_NE(r.output.find("probeSweepDict:3"), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find("training.episodes is set per entry by the sweep: use its episodes"), std::string::npos)
+    EXPECT_NE(r.output.find("training.episodes is set per entry by the sweep: use its episodes"),
+              std::string::npos)
         << r.output;
     fs::remove_all(bad);
     fs::remove_all(dir);

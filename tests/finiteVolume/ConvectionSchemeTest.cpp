@@ -21,11 +21,12 @@ struct Line {
                 u[c][i] = values[c][i];
         for (int c = 0; c < 4; ++c)
             for (int i = 0; i < 2; ++i)
-                g[c][i][0] = c == 0 ? u[1][i] - u[0][i] : c == 3 ? u[3][i] - u[2][i] : 0.5 * (u[c + 1][i] - u[c - 1][i]);
+                g[c][i][0] = c == 0   ? u[1][i] - u[0][i]
+                             : c == 3 ? u[3][i] - u[2][i]
+                                      : 0.5 * (u[c + 1][i] - u[c - 1][i]);
     }
     // the face between cells c and c + 1 (c the owner and upwind)
-    template <ConvectionKind K>
-    std::array<double, 2> face(int c, double k = 1.0) const {
+    template <ConvectionKind K> std::array<double, 2> face(int c, double k = 1.0) const {
         const double* gC[2] = {g[c][0], g[c][1]};
         double uf[2];
         convectedFaceValue<K, 2>(u[c], u[c + 1], 0.5, true, gC, Vector(0.5, 0, 0), Vector(1, 0, 0), k, uf);
@@ -79,8 +80,8 @@ TEST(ConvectionScheme, LimitedLinearVIsBoundedOnRandomData) {
         const bool fromP = trial % 2 == 0;
         const double k = 0.1 + 0.9 * weight(rng);
         convectedFaceValue<ConvectionKind::limitedLinearV, 3>(uP, uN, weight(rng), fromP, gC,
-                                                              Vector(any(rng), any(rng), 0), Vector(any(rng), any(rng), 0),
-                                                              k, uf);
+                                                              Vector(any(rng), any(rng), 0),
+                                                              Vector(any(rng), any(rng), 0), k, uf);
         for (int i = 0; i < 3; ++i) {
             EXPECT_GE(uf[i], std::min(uP[i], uN[i]) - 1e-15) << trial;
             EXPECT_LE(uf[i], std::max(uP[i], uN[i]) + 1e-15) << trial;
@@ -98,7 +99,8 @@ TEST(ConvectionScheme, NamesAsInFvSchemes) {
     EXPECT_EQ(l.name(), "limitedLinearV 0.5");
     EXPECT_FALSE(ConvectionScheme::parse("linear").needsGradient());
     EXPECT_TRUE(ConvectionScheme::parse("LUST").needsGradient());
-    const std::string choices = "valid choices are: linear, linearUpwind, LUST, limitedLinearV <k> with 0 < k <= 1";
+    const std::string choices =
+        "valid choices are: linear, linearUpwind, LUST, limitedLinearV <k> with 0 < k <= 1";
     EXPECT_EQ(test::errorOf([] { ConvectionScheme::parse("upwind"); }),
               "unknown convection scheme 'upwind'; " + choices);
     EXPECT_EQ(test::errorOf([] { ConvectionScheme::parse("limitedLinearV"); }),
@@ -109,5 +111,6 @@ TEST(ConvectionScheme, NamesAsInFvSchemes) {
     EXPECT_EQ(ConvectionScheme::parse("linearUpwind grad(U)").kind, ConvectionKind::linearUpwind);
     EXPECT_EQ(test::errorOf([] { ConvectionScheme::parse("LUST grad(p)"); }),
               "the gradient of 'grad(p)' is not U's in 'LUST grad(p)'; " + choices);
-    EXPECT_EQ(test::errorOf([] { ConvectionScheme::parse("linear 1"); }), "unexpected '1' in 'linear 1'; " + choices);
+    EXPECT_EQ(test::errorOf([] { ConvectionScheme::parse("linear 1"); }),
+              "unexpected '1' in 'linear 1'; " + choices);
 }

@@ -11,7 +11,9 @@ using namespace dfdrl;
 
 namespace {
 
-double faceValue(Label f, int k) { return std::sin(0.7 * f + 1.3 * k) + 0.1 * k; }
+double faceValue(Label f, int k) {
+    return std::sin(0.7 * f + 1.3 * k) + 0.1 * k;
+}
 
 void expectSameAsScatter(const PolyMesh& mesh, const std::vector<Label>* faces) {
     const Label n = mesh.nCells();

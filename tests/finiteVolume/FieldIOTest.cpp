@@ -32,7 +32,8 @@ std::string errorReadingU(const std::string& text, const std::string& from, cons
     const PolyMesh mesh = buildBoxMesh(s);
     // a folder per test: ctest runs them side by side
     const std::filesystem::path file = std::filesystem::path(DFDRL_BINARY_DIR) / "tests" /
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name() / "fieldIO_U";
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name() /
+                                       "fieldIO_U";
     std::filesystem::create_directories(file.parent_path());
     std::string edited = text;
     const auto at = edited.find(from);
@@ -62,8 +63,9 @@ TEST(FieldIO, ObjectMustBeTheFieldsName) {
 
 TEST(FieldIO, DimensionsMustBeTheFields) {
     const std::string m = errorReadingU(goodU, "[0 1 -1 0 0 0 0]", "[0 2 -2 0 0 0 0]");
-    EXPECT_NE(m.find("fieldIO_U:2:dimensions: [0 2 -2 0 0 0 0] are not the dimensions of U: [0 1 -1 0 0 0 0]"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find("fieldIO_U:2:dimensions: [0 2 -2 0 0 0 0] are not the dimensions of U: [0 1 -1 0 0 0 0]"),
+        std::string::npos)
         << m;
 }
 
@@ -71,10 +73,12 @@ TEST(FieldIO, ConstraintTypesMustMatchTheMeshPatchType) {
     const std::string onPatch = errorReadingU(goodU, "\"(left|right|bottom|top)\" { type zeroGradient; }",
                                               "\"(left|right|bottom)\" { type zeroGradient; }\n"
                                               "top { type symmetryPlane; }");
-    EXPECT_NE(onPatch.find("boundaryField.top.type: patch 'top' is of mesh type 'patch': its condition must not be "
-                           "'symmetryPlane'"),
-              std::string::npos)
+    EXPECT_NE(
+        onPatch.find("boundaryField.top.type: patch 'top' is of mesh type 'patch': its condition must not be "
+                     "'symmetryPlane'"),
+        std::string::npos)
         << onPatch;
-    const std::string onEmpty = errorReadingU(goodU, "frontAndBack { type empty; }", "frontAndBack { type zeroGradient; }");
+    const std::string onEmpty =
+        errorReadingU(goodU, "frontAndBack { type empty; }", "frontAndBack { type zeroGradient; }");
     EXPECT_NE(onEmpty.find("its condition must be 'empty'"), std::string::npos) << onEmpty;
 }

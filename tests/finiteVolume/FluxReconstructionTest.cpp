@@ -3,8 +3,8 @@
 // directions a 2D mesh does not resolve stay zero.
 #include <gtest/gtest.h>
 
-#include "finiteVolume/FluxReconstruction.hpp"
 #include "TestMeshes.hpp"
+#include "finiteVolume/FluxReconstruction.hpp"
 
 using namespace dfdrl;
 
@@ -31,9 +31,15 @@ void expectExactForUniformVector(const BoxMeshSettings& s) {
 
 } // namespace
 
-TEST(FluxReconstruction, ExactOnDistortedHexes) { expectExactForUniformVector(test::distortedHexes()); }
-TEST(FluxReconstruction, ExactOnRandomPrisms) { expectExactForUniformVector(test::randomPrisms()); }
-TEST(FluxReconstruction, ExactOnPrismsIn3D) { expectExactForUniformVector(test::prisms3D()); }
+TEST(FluxReconstruction, ExactOnDistortedHexes) {
+    expectExactForUniformVector(test::distortedHexes());
+}
+TEST(FluxReconstruction, ExactOnRandomPrisms) {
+    expectExactForUniformVector(test::randomPrisms());
+}
+TEST(FluxReconstruction, ExactOnPrismsIn3D) {
+    expectExactForUniformVector(test::prisms3D());
+}
 
 // A face that carries no correction (the velocity is prescribed there) still counts in T: the
 // reconstructed vector loses its component along that face's normal, as the velocity correction

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "TestMeshes.hpp"
 #include "finiteVolume/Gradient.hpp"
 #include "finiteVolume/StandardConditions.hpp"
-#include "TestMeshes.hpp"
 
 using namespace dfdrl;
 
@@ -43,9 +43,13 @@ void expectExactOnLinearField(const BoxMeshSettings& s) {
 
 } // namespace
 
-TEST(Gradient, LeastSquaresExactOnDistortedHexes) { expectExactOnLinearField(test::distortedHexes()); }
+TEST(Gradient, LeastSquaresExactOnDistortedHexes) {
+    expectExactOnLinearField(test::distortedHexes());
+}
 
-TEST(Gradient, LeastSquaresExactOnRandomPrisms) { expectExactOnLinearField(test::randomPrisms()); }
+TEST(Gradient, LeastSquaresExactOnRandomPrisms) {
+    expectExactOnLinearField(test::randomPrisms());
+}
 
 TEST(Gradient, LeastSquaresExactOnDistorted3DHexes) {
     BoxMeshSettings s = test::unitCube(5, 4, 3);
@@ -53,7 +57,9 @@ TEST(Gradient, LeastSquaresExactOnDistorted3DHexes) {
     expectExactOnLinearField(s);
 }
 
-TEST(Gradient, LeastSquaresExactOn3DPrisms) { expectExactOnLinearField(test::prisms3D()); }
+TEST(Gradient, LeastSquaresExactOn3DPrisms) {
+    expectExactOnLinearField(test::prisms3D());
+}
 
 namespace {
 

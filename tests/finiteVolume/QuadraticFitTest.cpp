@@ -3,9 +3,9 @@
 // directions a 2D mesh does not resolve.
 #include <gtest/gtest.h>
 
+#include "TestMeshes.hpp"
 #include "finiteVolume/QuadraticFit.hpp"
 #include "finiteVolume/StandardConditions.hpp"
-#include "TestMeshes.hpp"
 
 using namespace dfdrl;
 
@@ -54,9 +54,15 @@ void expectExactOnQuadraticField(const BoxMeshSettings& s) {
 
 } // namespace
 
-TEST(QuadraticFit, ExactOnDistortedHexes) { expectExactOnQuadraticField(test::distortedHexes()); }
-TEST(QuadraticFit, ExactOnRandomPrisms) { expectExactOnQuadraticField(test::randomPrisms()); }
-TEST(QuadraticFit, ExactOn3DPrisms) { expectExactOnQuadraticField(test::prisms3D()); }
+TEST(QuadraticFit, ExactOnDistortedHexes) {
+    expectExactOnQuadraticField(test::distortedHexes());
+}
+TEST(QuadraticFit, ExactOnRandomPrisms) {
+    expectExactOnQuadraticField(test::randomPrisms());
+}
+TEST(QuadraticFit, ExactOn3DPrisms) {
+    expectExactOnQuadraticField(test::prisms3D());
+}
 TEST(QuadraticFit, ExactOnDistorted3DHexes) {
     BoxMeshSettings s = test::unitCube(5, 4, 3);
     s.distortion = 0.05;
@@ -74,7 +80,8 @@ TEST(QuadraticFit, FaceSecondMomentsOfRectangles) {
     const std::vector<SymmetricMatrix> J = faceSecondMoments(mesh);
     for (Label f = 0; f < mesh.nInternalFaces(); ++f) {
         const Vector n = mesh.faceAreas()[f].normalized();
-        const double length = std::abs(n.x()) > 0.5 ? 1.0 / 5 : 2.0 / 4; // x-normal faces span dy, y-normal dx
+        const double length =
+            std::abs(n.x()) > 0.5 ? 1.0 / 5 : 2.0 / 4; // x-normal faces span dy, y-normal dx
         const Vector t = std::abs(n.x()) > 0.5 ? Vector(0, 1, 0) : Vector(1, 0, 0);
         const Eigen::Matrix3d expected = length * length / 12.0 * t * t.transpose() +
                                          0.01 / 12.0 * Vector(0, 0, 1) * Vector(0, 0, 1).transpose();

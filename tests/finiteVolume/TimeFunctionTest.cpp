@@ -56,9 +56,11 @@ TEST(TimeFunction, SineAndSquareInBothForms) {
          {std::string("Um sine; UmCoeffs { amplitude 0.2; frequency 3; scale 2; level 1.5; t0 0.1; }"),
           std::string("Um { type sine; amplitude 0.2; frequency 3; scale 2; level 1.5; t0 0.1; }")})
         for (double t : {0.0, 0.13, 0.77, 4.2})
-            EXPECT_NEAR(scalarAt(text, t), A * std::sin(2 * M_PI * f * (t - t0)) * scale + level, 1e-14) << text;
+            EXPECT_NEAR(scalarAt(text, t), A * std::sin(2 * M_PI * f * (t - t0)) * scale + level, 1e-14)
+                << text;
     // markSpace 3: +1 for three quarters of each period, −1 for the last quarter
-    const std::string square = "Um square; UmCoeffs { amplitude 1; frequency 2; scale 1; level 0; markSpace 3; }";
+    const std::string square =
+        "Um square; UmCoeffs { amplitude 1; frequency 2; scale 1; level 0; markSpace 3; }";
     EXPECT_EQ(scalarAt(square, 0.1), 1.0);   // phase 0.2
     EXPECT_EQ(scalarAt(square, 0.35), 1.0);  // 0.7
     EXPECT_EQ(scalarAt(square, 0.45), -1.0); // 0.9

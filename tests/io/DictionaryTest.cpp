@@ -73,7 +73,8 @@ TEST(Dictionary, SyntaxErrorNamesLine) {
 }
 
 TEST(Dictionary, DictListEntriesHaveIndexedPaths) {
-    const Dictionary d = Dictionary::fromString("jets:\n  - name: jet1\n    theta: 90\n  - name: jet2\n", "m");
+    const Dictionary d =
+        Dictionary::fromString("jets:\n  - name: jet1\n    theta: 90\n  - name: jet2\n", "m");
     const auto jets = d.dictList("jets");
     ASSERT_EQ(jets.size(), 2u);
     const std::string m = errorOf([&] { jets[1].get<double>("theta"); });
@@ -110,7 +111,8 @@ TEST(Dictionary, ListAsKeyNamesFileAndLine) {
 }
 
 TEST(Dictionary, IgnoringAKeyMarksEverythingUnderIt) {
-    const Dictionary d = Dictionary::fromString("kept: 1\nskipped:\n  a: {b: {c: 1}}\n  d: [{e: 2}]\n", "ignore.yaml");
+    const Dictionary d =
+        Dictionary::fromString("kept: 1\nskipped:\n  a: {b: {c: 1}}\n  d: [{e: 2}]\n", "ignore.yaml");
     EXPECT_EQ(d.get<int>("kept"), 1);
     d.ignore("skipped");
     EXPECT_NO_THROW(d.checkAllRead());

@@ -178,13 +178,11 @@ TEST(FoamTokenizer, DirectivesAreTokens) {
 }
 
 TEST(FoamTokenizer, MalformedTokensNameFileAndLine) {
-    EXPECT_TRUE(
-        contains(errorOf([] { tokenize("a\nb 1.2.3", "f.txt"); }), "f.txt:2: bad number '1.2.3'"));
+    EXPECT_TRUE(contains(errorOf([] { tokenize("a\nb 1.2.3", "f.txt"); }), "f.txt:2: bad number '1.2.3'"));
     EXPECT_TRUE(contains(errorOf([] { tokenize("\n\n4abc", "f.txt"); }), "f.txt:3: bad number '4abc'"));
     EXPECT_TRUE(
         contains(errorOf([] { tokenize("a\n\"open\n\n", "f.txt"); }), "f.txt:2: unterminated string"));
-    EXPECT_TRUE(
-        contains(errorOf([] { tokenize("a /* open\n\n", "f.txt"); }), "f.txt:1: unterminated /*"));
+    EXPECT_TRUE(contains(errorOf([] { tokenize("a /* open\n\n", "f.txt"); }), "f.txt:1: unterminated /*"));
     EXPECT_TRUE(contains(errorOf([] { tokenize("\ndiv(phi,U", "f.txt"); }), "f.txt:2: unbalanced '('"));
     EXPECT_TRUE(contains(errorOf([] { tokenize("code #{ x #}", "f.txt"); }), "f.txt:1: verbatim"));
 }
@@ -289,8 +287,7 @@ TEST(FoamDict, TypedValues) {
     EXPECT_EQ(d.scalarOr("x", 0.0), -1.5e-3);
     EXPECT_EQ(d.wordOr("missing", "dflt"), "dflt");
     // trailing tokens are an error
-    EXPECT_TRUE(
-        contains(errorOf([&] { d.word("scheme"); }), "unexpected word 'linear' after the value"));
+    EXPECT_TRUE(contains(errorOf([&] { d.word("scheme"); }), "unexpected word 'linear' after the value"));
 }
 
 TEST(FoamDict, FieldValues) {
@@ -344,9 +341,7 @@ TEST(FoamDict, BadNumberInAFieldNamesTheLine) {
 }
 
 TEST(FoamDict, MalformedDictionariesNameFileAndLine) {
-    const auto err = [](const std::string& text) {
-        return errorOf([&] { Dict::parse(text, "sys/d"); });
-    };
+    const auto err = [](const std::string& text) { return errorOf([&] { Dict::parse(text, "sys/d"); }); };
     // unclosed brace: the line of the '{' that is not closed
     EXPECT_TRUE(contains(err("a 1;\nouter\n{\n    inner { b 2; }\n    c 3;\n"),
                          "sys/d:3: '{' opened here for 'outer' is not closed"));
@@ -371,8 +366,8 @@ TEST(FoamDict, RejectsBinaryFormat) {
     });
     EXPECT_TRUE(contains(m, "0/p:4:FoamFile.format: binary files are not supported")) << m;
     EXPECT_TRUE(contains(m, "foamFormatConvert")) << m;
-    EXPECT_TRUE(contains(errorOf([] { Dict::parse("FoamFile { format xml; }", "0/p"); }),
-                         "unknown format 'xml'"));
+    EXPECT_TRUE(
+        contains(errorOf([] { Dict::parse("FoamFile { format xml; }", "0/p"); }), "unknown format 'xml'"));
 }
 
 TEST(FoamDict, CheckAllReadCatchesATypo) {
@@ -449,7 +444,8 @@ TEST(FoamDict, IncludeNeverEchoesTheIncludedText) {
     tmp.write("secret", "root:x:0:0:root:/root:/bin/bash\n");
     const auto relative = tmp.write("case/0/U", "a 1;\n#include \"../../secret\"\n");
     const std::string m = errorOf([&] { Dict::readFile(relative); });
-    EXPECT_TRUE(contains(m, "0/U:2: #include \"../../secret\": the included file is not a valid dictionary")) << m;
+    EXPECT_TRUE(contains(m, "0/U:2: #include \"../../secret\": the included file is not a valid dictionary"))
+        << m;
     EXPECT_FALSE(contains(m, "root:x")) << m;
 
     const auto absolute = tmp.write("case/0/p", "a 1;\n#include \"/etc/passwd\"\n");
@@ -473,7 +469,8 @@ TEST(FoamDict, ListSizesAreCheckedBeforeAllocating) {
                                "faces 2000000000(3(0 1 2));\n",
                                "constant/polyMesh/points");
     const std::string m = errorOf([&] { d.vectorList("points"); });
-    EXPECT_TRUE(contains(m, "points:1:points: the list size 2000000000 is more than the rest of the file")) << m;
+    EXPECT_TRUE(contains(m, "points:1:points: the list size 2000000000 is more than the rest of the file"))
+        << m;
     const std::string u = errorOf([&] { d.labelList("labels"); });
     EXPECT_TRUE(contains(u, "points:2:labels: the uniform list size 1000000000 is more than")) << u;
     const std::string f = errorOf([&] { d.reader("faces").readLabelListList(); });

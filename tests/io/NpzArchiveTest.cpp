@@ -13,7 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) { return test::scratchFile("io/npz", name); }
+fs::path scratch(const std::string& name) {
+    return test::scratchFile("io/npz", name);
+}
 
 TEST(NpzArchive, WritesAndReadsBackFloatArraysOfAnyShapeExactly) {
     const std::map<std::string, NpyArray> arrays = {
@@ -31,15 +33,18 @@ TEST(NpzArchive, WritesAndReadsBackFloatArraysOfAnyShapeExactly) {
         EXPECT_EQ(back.at(name).shape, a.shape) << name;
         EXPECT_EQ(back.at(name).isFloat32, a.isFloat32) << name;
         for (std::size_t k = 0; k < a.values.size(); ++k) // float32 members hold the float nearest each value
-            EXPECT_EQ(back.at(name).values[k], a.isFloat32 ? double(float(a.values[k])) : a.values[k]) << name;
+            EXPECT_EQ(back.at(name).values[k], a.isFloat32 ? double(float(a.values[k])) : a.values[k])
+                << name;
     }
 }
 
 TEST(NpzArchive, RefusesWhatIsNoArchiveAndACorruptedMember) {
     const fs::path text = scratch("notAZip.npz");
     std::ofstream(text) << "W0 = [1, 2, 3]\n";
-    EXPECT_TRUE(test::contains(test::errorOf<IOError>([&] { readNpz(text); }), "notAZip.npz: not a zip archive"));
-    EXPECT_TRUE(test::contains(test::errorOf<IOError>([&] { readNpz(scratch("missing.npz")); }), "missing.npz: cannot be opened"));
+    EXPECT_TRUE(
+        test::contains(test::errorOf<IOError>([&] { readNpz(text); }), "notAZip.npz: not a zip archive"));
+    EXPECT_TRUE(test::contains(test::errorOf<IOError>([&] { readNpz(scratch("missing.npz")); }),
+                               "missing.npz: cannot be opened"));
 
     const fs::path file = scratch("corrupted.npz");
     writeNpz(file, {{"W0", {{2}, {1.0, 2.0}, true}}});
@@ -47,7 +52,8 @@ TEST(NpzArchive, RefusesWhatIsNoArchiveAndACorruptedMember) {
     f.seekp(30 + 6 + 64 + 2); // into W0's data: past the local header, the name and the .npy header
     f.put('\x7f');
     f.close();
-    EXPECT_TRUE(test::contains(test::errorOf<IOError>([&] { readNpz(file); }), "corrupted.npz member W0.npy: checksum mismatch"));
+    EXPECT_TRUE(test::contains(test::errorOf<IOError>([&] { readNpz(file); }),
+                               "corrupted.npz member W0.npy: checksum mismatch"));
 }
 
 } // namespace

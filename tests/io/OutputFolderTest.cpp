@@ -17,12 +17,14 @@ namespace {
 
 /// A minimal case with settings, a mesh, a time folder and a training, in its own temporary folder.
 fs::path scratchCase(const std::string& name) {
-    const fs::path parent = fs::temp_directory_path() / ("dfdrl_outputFolder_" + name + std::to_string(::getpid()));
+    const fs::path parent =
+        fs::temp_directory_path() / ("dfdrl_outputFolder_" + name + std::to_string(::getpid()));
     fs::remove_all(parent);
     const fs::path dir = parent / "case";
     for (const char* sub : {"system", "constant/polyMesh", "0", "5", "training", "notes"})
         fs::create_directories(dir / sub);
-    for (const char* file : {"system/controlDict", "constant/polyMesh/points", "5/U", "training/policy", "notes/a"})
+    for (const char* file :
+         {"system/controlDict", "constant/polyMesh/points", "5/U", "training/policy", "notes/a"})
         std::ofstream(dir / file) << "keep\n";
     return dir;
 }
@@ -54,8 +56,9 @@ TEST(OutputFolder, RefusesToClearAFolderItDidNotMake) {
     EXPECT_TRUE(fs::exists(dir / "notes/a"));
     EXPECT_TRUE(fs::exists(dir / "sweepEntry/log"));
     // A file is not a folder to replace; an empty folder is taken as it is.
-    EXPECT_NE(errorOf([&] { replaceOutputFolder(dir / "notes/a", "dfEval", "-output"); }).find("not a folder"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf([&] { replaceOutputFolder(dir / "notes/a", "dfEval", "-output"); }).find("not a folder"),
+        std::string::npos);
     fs::create_directories(dir / "empty");
     replaceOutputFolder(dir / "empty", "dfEval", "-output");
     EXPECT_TRUE(fs::exists(dir / "empty" / outputFolderMarker));
@@ -66,11 +69,12 @@ TEST(OutputFolder, RefusesThePlacesTheCaseOwns) {
     const auto refused = [&](const fs::path& out) {
         return errorOf([&] { checkOutputFolderPlace(out, dir, "-output"); });
     };
-    for (const fs::path& out : {dir, dir.parent_path(), dir / "..", fs::path("/"), dir / "system", dir / "constant",
-                                dir / "constant/polyMesh", dir / "5", dir / "7", dir / "training/eval",
-                                dir / "notes/eval"}) {
+    for (const fs::path& out :
+         {dir, dir.parent_path(), dir / "..", fs::path("/"), dir / "system", dir / "constant",
+          dir / "constant/polyMesh", dir / "5", dir / "7", dir / "training/eval", dir / "notes/eval"}) {
         const std::string message = refused(out);
-        EXPECT_NE(message.find("-output '" + out.string() + "'"), std::string::npos) << out << ": " << message;
+        EXPECT_NE(message.find("-output '" + out.string() + "'"), std::string::npos)
+            << out << ": " << message;
     }
     // A new folder in the case, one inside a marked output, or one elsewhere.
     checkOutputFolderPlace(dir / "evaluation", dir, "-output");

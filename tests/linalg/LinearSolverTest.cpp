@@ -101,8 +101,8 @@ TEST(BiCgStabSolver, SolvesTheNonSymmetricMomentumMatrixFromAGuess) {
     EXPECT_LT((1.5 * x2 - xExact).norm() / xExact.norm(), 1e-8);
 }
 
-// The columns iterate together but each on its own scalars: a column solved from the start stays as it is, one
-// far from its solution converges as it would alone, and more columns than one pass serves (four, five)
+// The columns iterate together but each on its own scalars: a column solved from the start stays as it is,
+// one far from its solution converges as it would alone, and more columns than one pass serves (four, five)
 // give the same solution as solving them one by one.
 TEST(BiCgStabSolver, ColumnsConvergeIndependently) {
     const int m = 30, n = m * m;
@@ -122,7 +122,8 @@ TEST(BiCgStabSolver, ColumnsConvergeIndependently) {
         for (int j = 1; j < columns; ++j) {
             Eigen::MatrixXd one = Eigen::MatrixXd::Zero(n, 1);
             alone.solve(b.col(j), one);
-            EXPECT_LT((x.col(j) - xExact.col(j)).norm() / xExact.col(j).norm(), 1e-10) << columns << " columns";
+            EXPECT_LT((x.col(j) - xExact.col(j)).norm() / xExact.col(j).norm(), 1e-10)
+                << columns << " columns";
             EXPECT_LT((x.col(j) - one).norm() / one.norm(), 1e-10) << columns << " columns, column " << j;
         }
     }

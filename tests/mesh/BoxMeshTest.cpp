@@ -54,6 +54,7 @@ TEST(BoxMesh, ThreeDimensionalBox) {
     EXPECT_EQ(m.nCells(), 27);
     EXPECT_EQ(m.nSolutionDimensions(), 3);
     EXPECT_NEAR(totalVolume(m), 1.0, 1e-13);
-    EXPECT_EQ(m.findCell(Vector(0.5, 0.5, 0.5)), m.findCell(m.cellCentres()[m.findCell(Vector(0.5, 0.5, 0.5))]));
+    EXPECT_EQ(m.findCell(Vector(0.5, 0.5, 0.5)),
+              m.findCell(m.cellCentres()[m.findCell(Vector(0.5, 0.5, 0.5))]));
     EXPECT_EQ(m.findCell(Vector(1.5, 0.5, 0.5)), -1);
 }

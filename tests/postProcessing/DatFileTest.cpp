@@ -19,7 +19,8 @@ TEST(DatFile, FailedWriteIsAnErrorNamingTheFile) {
     fs::create_symlink("/dev/full", dir / "coefficient.dat");
     DatFile file(dir / "coefficient.dat", {"Force coefficients"}, {"Time", "Cd"});
     const std::string message = errorOf<IOError>([&] { file.writeRow(0.0, {3.2}); });
-    EXPECT_NE(message.find((dir / "coefficient.dat").string() + ": write failed"), std::string::npos) << message;
+    EXPECT_NE(message.find((dir / "coefficient.dat").string() + ": write failed"), std::string::npos)
+        << message;
 }
 
 TEST(DatFile, WritesTheHeaderAndTheRows) {

@@ -28,25 +28,29 @@ VolField velocityAt(double t) {
     });
 }
 VolField pressureAt(double t) {
-    return sampledField(coarseCylinderMesh(), "p", 1,
-                        [t](const Vector& x) { return Eigen::RowVectorXd::Constant(1, std::sin(3.0 * t) + x.x()); });
+    return sampledField(coarseCylinderMesh(), "p", 1, [t](const Vector& x) {
+        return Eigen::RowVectorXd::Constant(1, std::sin(3.0 * t) + x.x());
+    });
 }
 
 const std::vector<double> times{0.0, 0.1, 0.25, 0.3, 0.6, 0.65, 1.0}; // unequal steps
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("dfdrl_fieldAverage_" + name + "_" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("dfdrl_fieldAverage_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
 }
 
-Dictionary settings(const std::string& yaml) { return Dictionary::fromString(yaml, "controlDict"); }
+Dictionary settings(const std::string& yaml) {
+    return Dictionary::fromString(yaml, "controlDict");
+}
 
 FieldAverage make(const std::string& yaml, const fs::path& startDir = {}, double startTime = 0.0) {
     // fieldAverage writes nothing under postProcessing/, only into time folders
-    const FunctionObjectContext ctx{fs::temp_directory_path() / "unused", coarseCylinderMesh(), {}, nullptr, startDir,
-                                    startTime};
+    const FunctionObjectContext ctx{
+        fs::temp_directory_path() / "unused", coarseCylinderMesh(), {}, nullptr, startDir, startTime};
     return FieldAverage("fieldAverage1", settings(yaml), ctx);
 }
 

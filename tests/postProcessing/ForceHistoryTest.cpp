@@ -68,7 +68,8 @@ TEST(ForceHistory, ReadsColumnsByNameAndHeaderMetadata) {
     const ForceHistory w = h.window(0.005, 0.02);
     EXPECT_EQ(w.time(), (std::vector<double>{0.01, 0.02}));
     EXPECT_EQ(w.column("Cd"), (std::vector<double>{3.2, 3.3}));
-    EXPECT_NE(errorOf<Error>([&] { h.window(1.0, 2.0); }).find("no samples in the window [1, 2]"), std::string::npos);
+    EXPECT_NE(errorOf<Error>([&] { h.window(1.0, 2.0); }).find("no samples in the window [1, 2]"),
+              std::string::npos);
 }
 
 TEST(ForceHistory, MissingColumnNamesFileAndHeaderLine) {
@@ -76,12 +77,15 @@ TEST(ForceHistory, MissingColumnNamesFileAndHeaderLine) {
     const fs::path file = writeText(dir / "coefficient.dat", header + "# Time\tCd\n0\t3.1\n0.1\t3.2\n");
     const ForceHistory h = ForceHistory::readFile(file);
     const std::string message = errorOf<Error>([&] { h.column("Cl"); });
-    EXPECT_NE(message.find(file.string() + ":5: no column 'Cl' (columns: Time Cd)"), std::string::npos) << message;
+    EXPECT_NE(message.find(file.string() + ":5: no column 'Cl' (columns: Time Cd)"), std::string::npos)
+        << message;
     EXPECT_THROW(h.requireColumns({"Cd", "Cl"}), InputError);
     EXPECT_NO_THROW(h.requireColumns({"Cd"}));
 
     const fs::path noTime = writeText(dir / "noTime.dat", "# t\tCd\n0\t3.1\n");
-    EXPECT_NE(errorOf<Error>([&] { ForceHistory::readFile(noTime); }).find("noTime.dat:1: the header names no 'Time' column"),
+    EXPECT_NE(errorOf<Error>([&] {
+                  ForceHistory::readFile(noTime);
+              }).find("noTime.dat:1: the header names no 'Time' column"),
               std::string::npos);
 }
 
@@ -93,7 +97,9 @@ TEST(ForceHistory, MalformedRowsNameFileAndLine) {
 
     const fs::path shortRow = writeText(dir / "b.dat", "# Time\tCd\tCl\n0\t3.1\t0\n0.1\t3.2\n0.2\t3.3\t0\n");
     m = errorOf<Error>([&] { ForceHistory::readFile(shortRow); });
-    EXPECT_NE(m.find("b.dat:3: the row has 2 values but the header (line 1) names 3 columns"), std::string::npos) << m;
+    EXPECT_NE(m.find("b.dat:3: the row has 2 values but the header (line 1) names 3 columns"),
+              std::string::npos)
+        << m;
 
     const fs::path backwards = writeText(dir / "c.dat", "# Time\tCd\tCl\n0.1\t3.1\t0\n0.1\t3.2\t0\n");
     m = errorOf<Error>([&] { ForceHistory::readFile(backwards); });
@@ -108,7 +114,8 @@ TEST(ForceHistory, MalformedRowsNameFileAndLine) {
 
 TEST(ForceHistory, IncompleteLastRowOfAKilledRunIsDropped) {
     const fs::path dir = freshDir("killed");
-    const fs::path file = writeText(dir / "coefficient.dat", "# Time\tCd\tCl\n0\t3.1\t0\n0.1\t3.2\t0.5\n0.2\t3.");
+    const fs::path file =
+        writeText(dir / "coefficient.dat", "# Time\tCd\tCl\n0\t3.1\t0\n0.1\t3.2\t0.5\n0.2\t3.");
     const ForceHistory h = ForceHistory::readFile(file);
     EXPECT_EQ(h.time(), (std::vector<double>{0.0, 0.1}));
 }
@@ -116,10 +123,12 @@ TEST(ForceHistory, IncompleteLastRowOfAKilledRunIsDropped) {
 TEST(ForceHistory, RestartsAreMergedByTimeLaterStartOverriding) {
     const fs::path dir = freshDir("restart");
     const std::string columns = "# Time\tCd\tCl\tCd_p\tCd_v\tCl_p\tCl_v\n";
-    writeText(dir / "postProcessing/forceCoeffs/0/coefficient.dat", header + columns + rows(0.0, 0.1, 11, 3.0));
+    writeText(dir / "postProcessing/forceCoeffs/0/coefficient.dat",
+              header + columns + rows(0.0, 0.1, 11, 3.0));
     // Restarted from t = 0.5 (and the first run had gone on to 1): its rows replace t > 0.5; the
     // sample at 0.5, which a restart does not write again, is the first run's.
-    writeText(dir / "postProcessing/forceCoeffs/0.5/coefficient.dat", header + columns + rows(0.6, 0.1, 10, 5.0));
+    writeText(dir / "postProcessing/forceCoeffs/0.5/coefficient.dat",
+              header + columns + rows(0.6, 0.1, 10, 5.0));
     // Outputs of the post-processing utilities are not start times.
     writeText(dir / "postProcessing/forceCoeffs/spectrum/psd.dat", "# f\tSt\tPSD_Cd\tPSD_Cl\n0\t0\t0\t0\n");
     writeText(dir / "postProcessing/forceCoeffs/summary.dat", "# key\tvalue\nmeanCd\t3\n");

@@ -95,7 +95,8 @@ TEST(ForceSummary, DragReductionFormulaAndErrors) {
         forceSummary(h, ForceSummarySettings{});
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("coefficient.dat:1: no column 'Cl'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("coefficient.dat:1: no column 'Cl'"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -145,12 +146,14 @@ TEST(ForceSummary, StrouhalCaveatForShortWindowsAndSteadyLift) {
     ForceSummarySettings whole;
     whole.welch.segmentSamples = 40;
     const ForceSummary steady = forceSummary(ForceHistory::readFile(file), whole);
-    EXPECT_NE(steady.strouhalPsdCaveat().find("no shedding"), std::string::npos) << steady.strouhalPsdCaveat();
+    EXPECT_NE(steady.strouhalPsdCaveat().find("no shedding"), std::string::npos)
+        << steady.strouhalPsdCaveat();
     writeForceSummary(file.parent_path() / "summary.dat", steady, "test", ForceSummarySettings{});
     std::ifstream in(file.parent_path() / "summary.dat");
     std::stringstream text;
     text << in.rdbuf();
-    EXPECT_NE(text.str().find("# warning : StPsd: the lift does not fluctuate"), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find("# warning : StPsd: the lift does not fluctuate"), std::string::npos)
+        << text.str();
 }
 
 TEST(ForceSummary, SummaryFileReadsBackWhatWasWritten) {

@@ -12,7 +12,9 @@ using dfdrl::test::errorOf;
 namespace {
 
 std::string errorReading(const std::string& sac) {
-    return errorOf([&] { rl::AgentProperties::read(Dictionary::fromString("sac:\n" + sac, "constant/agentProperties")); });
+    return errorOf([&] {
+        rl::AgentProperties::read(Dictionary::fromString("sac:\n" + sac, "constant/agentProperties"));
+    });
 }
 
 } // namespace
@@ -23,14 +25,16 @@ TEST(AgentProperties, TheDefaultsRead) {
 
 TEST(AgentProperties, NonFiniteTargetEntropyIsRefused) {
     const std::string m = errorReading("  targetEntropy: .nan\n");
-    EXPECT_NE(m.find("constant/agentProperties:2:sac.targetEntropy: expected a finite number"), std::string::npos)
+    EXPECT_NE(m.find("constant/agentProperties:2:sac.targetEntropy: expected a finite number"),
+              std::string::npos)
         << m;
 }
 
 TEST(AgentProperties, LearningRatesAboveOneAreRefused) {
     const std::string m = errorReading("  actorLearningRate: 1e300\n");
-    EXPECT_NE(m.find("constant/agentProperties:2:sac.actorLearningRate: value 1e+300 is outside the allowed range"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find("constant/agentProperties:2:sac.actorLearningRate: value 1e+300 is outside the allowed range"),
+        std::string::npos)
         << m;
 }
 
@@ -43,9 +47,10 @@ TEST(AgentProperties, BatchLargerThanTheBufferIsRefused) {
 
 TEST(AgentProperties, BufferLargerThanTheMemoryIsRefusedBeforeAllocating) {
     const std::string m = errorReading("  bufferSize: 2000000000000\n");
-    EXPECT_NE(m.find("constant/agentProperties:2:sac.bufferSize: bufferSize 2000000000000 does not fit in this "
-                     "machine's memory"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find("constant/agentProperties:2:sac.bufferSize: bufferSize 2000000000000 does not fit in this "
+               "machine's memory"),
+        std::string::npos)
         << m;
 }
 

@@ -13,7 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) { return test::scratchFile("rl/policyExport", name); }
+fs::path scratch(const std::string& name) {
+    return test::scratchFile("rl/policyExport", name);
+}
 
 /// A policy for 3 sensors and 2 actions whose lifter has seen some readings.
 Policy somePolicy(Standardisation standardisation) {
@@ -50,7 +52,8 @@ void expectSameActions(Policy& a, Policy& b) {
 }
 
 TEST(PolicyExport, ReadsBackToAPolicyThatActsBitForBitTheSame) {
-    for (const auto standardisation : {Standardisation::none, Standardisation::window, Standardisation::running}) {
+    for (const auto standardisation :
+         {Standardisation::none, Standardisation::window, Standardisation::running}) {
         SCOPED_TRACE(standardisationName(standardisation));
         Policy original = somePolicy(standardisation);
         const fs::path json = scratch("policy-" + standardisationName(standardisation) + ".json");

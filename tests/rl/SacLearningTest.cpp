@@ -97,9 +97,10 @@ TEST(DynamicFeatureLifting, RecoversTheHiddenVelocityOfAnAngleOnlyPendulum) {
     EXPECT_LE(withoutFeatures.meanReturn, -800.0);
 }
 
-// The default standardisation (StateLifterSettings{}: running statistics, raw storage, standardised at sampling)
-// on Pendulum's raw observation, three training seeds.  With the statistics applied before storage (the old
-// default) the issue measured -1228, -576 and -585 for seeds 1-3, against about -146 without standardisation.
+// The default standardisation (StateLifterSettings{}: running statistics, raw storage, standardised at
+// sampling) on Pendulum's raw observation, three training seeds.  With the statistics applied before storage
+// (the old default) the issue measured -1228, -576 and -585 for seeds 1-3, against about -146 without
+// standardisation.
 TEST(SacLearning, PendulumSwingUpWithTheDefaultStandardisation) {
     ASSERT_EQ(StateLifterSettings{}.standardisation, Standardisation::running);
     for (const std::uint64_t seed : {1, 2, 3}) {
@@ -144,8 +145,9 @@ void expectNearRiccati(const std::vector<std::uint64_t>& seeds, long steps) {
     const double optimum = riccatiReturn(env, s.gamma, 100, 2024);
     for (const std::uint64_t seed : seeds) {
         const LearningRun run = learn(env, StateLifter(1, 1, StateLifterSettings::vanilla()), s, steps, seed);
-        std::printf("LQR, %ld steps, seed %d: mean evaluation return %.4f (Riccati %.4f: %.1f %% worse) in %.1f s\n",
-                    steps, int(seed), run.meanReturn, optimum, 100.0 * (run.meanReturn / optimum - 1.0), run.seconds);
+        std::printf(
+            "LQR, %ld steps, seed %d: mean evaluation return %.4f (Riccati %.4f: %.1f %% worse) in %.1f s\n",
+            steps, int(seed), run.meanReturn, optimum, 100.0 * (run.meanReturn / optimum - 1.0), run.seconds);
         EXPECT_GE(run.meanReturn, 1.1 * optimum) << "seed " << seed;
     }
 }

@@ -41,7 +41,8 @@ TEST(Standardisation, WindowZScoresEachSensorOverTheStatesOwnRows) {
     StateLifter lifter(2, 1, lifted(3, Standardisation::window));
     Eigen::VectorXd obs(2);
     obs << 1.0, 7.0;
-    // Right after reset every row is the first reading: a constant column, all zeros (sklearn's StandardScaler).
+    // Right after reset every row is the first reading: a constant column, all zeros (sklearn's
+    // StandardScaler).
     Eigen::VectorXd s = lifter.reset(obs);
     EXPECT_EQ(s.cwiseAbs().maxCoeff(), 0.0);
     obs << 4.0, 7.0;
@@ -108,16 +109,18 @@ TEST(Standardisation, MinibatchesAreTransformedAsTheyAreSampled) {
     // One agent stores raw states and is told the transform; a twin stores the transformed states.  With
     // dyadic numbers both see bit-identical minibatches, so their networks stay identical.
     SacAgent raw(2, 1, small(8, 0), 7), transformed(2, 1, small(8, 0), 7);
-    const StateTransform t{(Eigen::VectorXd(2) << 1.0, -2.0).finished(), (Eigen::VectorXd(2) << 0.5, 4.0).finished()};
+    const StateTransform t{(Eigen::VectorXd(2) << 1.0, -2.0).finished(),
+                           (Eigen::VectorXd(2) << 0.5, 4.0).finished()};
     raw.setStateTransform(t);
     Rng rng(1);
     for (int k = 0; k < 32; ++k) {
-        Transition stored{Eigen::VectorXd(2), one(rng.uniform(-1, 1)), double(k % 3), Eigen::VectorXd(2), false, 1};
+        Transition stored{
+            Eigen::VectorXd(2), one(rng.uniform(-1, 1)), double(k % 3), Eigen::VectorXd(2), false, 1};
         stored.state << k % 4, k % 5;
         stored.nextState << (k + 1) % 4, (k + 1) % 5;
         raw.remember(stored);
-        transformed.remember({t.apply(stored.state), stored.action, stored.reward, t.apply(stored.nextState),
-                              false, 1});
+        transformed.remember(
+            {t.apply(stored.state), stored.action, stored.reward, t.apply(stored.nextState), false, 1});
     }
     for (int k = 0; k < 5; ++k) {
         raw.update();
@@ -177,7 +180,8 @@ TEST_P(PolicyFiles, CarryTheStandardisationSoThatTheLoadedPolicySeesTheSameState
         lifter.push(one(v), one(0.5));
     Rng rng(2);
     const GaussianActor<Real> actor(lifter.stateSize(), 1, {8}, rng);
-    const fs::path file = fs::path(DFDRL_BINARY_DIR) / "tests" / "rl" / ("policy-" + standardisationName(GetParam()));
+    const fs::path file =
+        fs::path(DFDRL_BINARY_DIR) / "tests" / "rl" / ("policy-" + standardisationName(GetParam()));
     fs::create_directories(file.parent_path());
     writePolicy(file, actor, lifter);
     Policy policy = readPolicy(file);
@@ -192,7 +196,8 @@ TEST_P(PolicyFiles, CarryTheStandardisationSoThatTheLoadedPolicySeesTheSameState
 }
 
 INSTANTIATE_TEST_SUITE_P(Standardisation, PolicyFiles,
-                         ::testing::Values(Standardisation::none, Standardisation::window, Standardisation::running),
+                         ::testing::Values(Standardisation::none, Standardisation::window,
+                                           Standardisation::running),
                          [](const auto& info) { return standardisationName(info.param); });
 
 // Files written before the standardisation modes stored a byte 1 for 'standardise: true'.
@@ -208,8 +213,8 @@ protected:
         out.write<std::int32_t>(1);
         out.write<std::int32_t>(1);
         out.write<std::int32_t>(history);
-        out.write(2.0); // sensorScale
-        out.write(1.0); // actionScale
+        out.write(2.0);             // sensorScale
+        out.write(1.0);             // actionScale
         out.write<std::uint8_t>(1); // includeActions
         out.write<std::uint8_t>(1); // standardise: true
         out.write<std::uint8_t>(0); // frozen

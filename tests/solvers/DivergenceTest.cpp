@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "ChannelMesh.hpp"
 #include "../ErrorMessage.hpp"
+#include "ChannelMesh.hpp"
 
 using namespace dfdrl;
 

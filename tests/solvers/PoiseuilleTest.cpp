@@ -60,10 +60,16 @@ void expectSecondOrder(double distortion, bool triangles) {
 
 } // namespace
 
-TEST(Poiseuille, SecondOrderOnUniformHexes) { expectSecondOrder(0.0, false); }
-TEST(Poiseuille, SecondOrderOnDistortedHexes) { expectSecondOrder(0.04, false); }
+TEST(Poiseuille, SecondOrderOnUniformHexes) {
+    expectSecondOrder(0.0, false);
+}
+TEST(Poiseuille, SecondOrderOnDistortedHexes) {
+    expectSecondOrder(0.04, false);
+}
 // Quads split into two triangular prisms: boundary-cell centres sit h/6 off the face normals.
-TEST(Poiseuille, SecondOrderOnPrisms) { expectSecondOrder(0.0, true); }
+TEST(Poiseuille, SecondOrderOnPrisms) {
+    expectSecondOrder(0.0, true);
+}
 
 // An inflow that ramps in time (a table of Um): at every step the inlet's face values are the
 // table's Um at the new time times the parabola, and the flow through the channel follows it.
@@ -73,7 +79,8 @@ TEST(TimeVaryingInlet, InletFacesFollowTheTableEveryStep) {
     auto flow = test::channelFlow(mesh, time, 1.0, 0.1);
     const Label left = mesh.findPatch("left");
     const foam::Dict d = foam::Dict::parse("Um table ((0 0.5) (0.1 1.5) (1 1.5));", "0/U");
-    flow->U().setCondition(left, std::make_unique<ParabolicInletCondition>(mesh, left, readTimeFunction(d, "Um", 1)));
+    flow->U().setCondition(
+        left, std::make_unique<ParabolicInletCondition>(mesh, left, readTimeFunction(d, "Um", 1)));
     const ParabolicInletCondition unit(mesh, left, 1.0);
     flow->U().updateBoundary(0.0);
     flow->initialiseFluxes();
@@ -86,7 +93,8 @@ TEST(TimeVaryingInlet, InletFacesFollowTheTableEveryStep) {
         double inflow = 0.0, unitInflow = 0.0; // the flux through the inlet is Um times the unit profile's
         for (Label f = mesh.patches()[left].start; f < mesh.patches()[left].end(); ++f) {
             inflow -= flow->phi()[f];
-            unitInflow -= unit.refValue().row(f - mesh.patches()[left].start).dot(mesh.faceAreas()[f].transpose());
+            unitInflow -=
+                unit.refValue().row(f - mesh.patches()[left].start).dot(mesh.faceAreas()[f].transpose());
         }
         EXPECT_NEAR(inflow, Um * unitInflow, 1e-14) << "step " << step;
     }

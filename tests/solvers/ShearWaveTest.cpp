@@ -54,11 +54,15 @@ double shearWaveError(int ny, bool triangles, double distortion) {
 }
 
 void expectSecondOrder(bool triangles, double distortion) {
-    test::expectSecondOrder(shearWaveError(16, triangles, distortion), shearWaveError(32, triangles, distortion),
-                            "at t = 1, 32 x 16 -> 64 x 32");
+    test::expectSecondOrder(shearWaveError(16, triangles, distortion),
+                            shearWaveError(32, triangles, distortion), "at t = 1, 32 x 16 -> 64 x 32");
 }
 
 } // namespace
 
-TEST(ShearWave, SecondOrderOnPrisms) { expectSecondOrder(true, 0.0); }
-TEST(ShearWave, SecondOrderOnDistortedHexes) { expectSecondOrder(false, 0.04); }
+TEST(ShearWave, SecondOrderOnPrisms) {
+    expectSecondOrder(true, 0.0);
+}
+TEST(ShearWave, SecondOrderOnDistortedHexes) {
+    expectSecondOrder(false, 0.04);
+}

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "ExactSolution.hpp"
 #include "finiteVolume/StandardConditions.hpp"
 #include "mesh/BoxMesh.hpp"
-#include "ExactSolution.hpp"
 
 using namespace dfdrl;
 
@@ -41,7 +41,8 @@ struct FlowAndTime {
 };
 
 // The flow at t = 0.5 on n × n cells with Δt = 0.2 / (n · refine), with `settings` (ν set here).
-FlowAndTime taylorGreenFlow(const PolyMesh& mesh, int n, int refine, IncompressibleFlowSettings settings = {}) {
+FlowAndTime taylorGreenFlow(const PolyMesh& mesh, int n, int refine,
+                            IncompressibleFlowSettings settings = {}) {
     const test::VelocityField exact = taylorGreen();
     VolField U("U", mesh, 3, {0, 1, -1, 0, 0, 0, 0});
     VolField p("p", mesh, 1, {0, 2, -2, 0, 0, 0, 0});
@@ -99,7 +100,8 @@ PolyMesh box(int n, bool triangles, double distortion) {
 }
 
 // Max |u − u_exact| over the cells at t = 0.5.
-double taylorGreenError(int n, bool triangles, double distortion, const IncompressibleFlowSettings& settings = {}) {
+double taylorGreenError(int n, bool triangles, double distortion,
+                        const IncompressibleFlowSettings& settings = {}) {
     const PolyMesh mesh = box(n, triangles, distortion);
     return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, settings), taylorGreen());
 }
@@ -116,18 +118,19 @@ double temporalOrder(bool triangles, double distortion, const IncompressibleFlow
     const double order = std::log2(d1 / d2);
     std::printf("velocity change at t = 0.5, dt -> dt/2 -> dt/4 on %d x %d (%d non-orthogonal correctors, %s "
                 "convection): %.4e, %.4e: order %.2f\n",
-                n, n, settings.nNonOrthogonalCorrectors, settings.semiImplicitConvection ? "semi-implicit" : "explicit",
-                d1, d2, order);
+                n, n, settings.nNonOrthogonalCorrectors,
+                settings.semiImplicitConvection ? "semi-implicit" : "explicit", d1, d2, order);
     return order;
 }
 
-void expectSecondOrderInTime(bool triangles, double distortion, const IncompressibleFlowSettings& settings = {}) {
+void expectSecondOrderInTime(bool triangles, double distortion,
+                             const IncompressibleFlowSettings& settings = {}) {
     EXPECT_GT(temporalOrder(triangles, distortion, settings), 1.7);
 }
 
 void expectSecondOrder(bool triangles, double distortion) {
-    test::expectSecondOrder(taylorGreenError(16, triangles, distortion), taylorGreenError(32, triangles, distortion),
-                            "at t = 0.5, 16 x 16 -> 32 x 32");
+    test::expectSecondOrder(taylorGreenError(16, triangles, distortion),
+                            taylorGreenError(32, triangles, distortion), "at t = 0.5, 16 x 16 -> 32 x 32");
 }
 
 /// Mean |u − u_exact| at t = 0.5 over the cells within 2h of a wall and over the others.
@@ -190,9 +193,9 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
         interiorByScale.push_back(wallAndInteriorErrors(32, true, scale).second);
         std::printf("prisms 32 x 32, s = %.2f: mean error inside %.3e\n", scale, interiorByScale.back());
     }
-    EXPECT_GT(std::log2(byMesh[1].first / byMesh[2].first), 0.9);    // the wall band: about first order
-    EXPECT_LT(std::log2(byMesh[1].second / byMesh[2].second), 0.5);  // the interior: stalled
-    EXPECT_GT(interiorByScale[0] / interiorByScale[1], 3.0);         // ≈ 1/s
+    EXPECT_GT(std::log2(byMesh[1].first / byMesh[2].first), 0.9);   // the wall band: about first order
+    EXPECT_LT(std::log2(byMesh[1].second / byMesh[2].second), 0.5); // the interior: stalled
+    EXPECT_GT(interiorByScale[0] / interiorByScale[1], 3.0);        // ≈ 1/s
     EXPECT_GT(interiorByScale[1] / interiorByScale[2], 1.6);
     // Our reading of it (docs/validation.md): the midpoint rule's face fluxes of the exact, divergence-free
     // field leave a divergence of O(h) per triangle (a cell has no opposite face to cancel its error, as a
@@ -201,7 +204,8 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
     const double t32 = midpointDivergence(32, true, 0.0), t64 = midpointDivergence(64, true, 0.0);
     const double d32 = midpointDivergence(32, false, 0.04), d64 = midpointDivergence(64, false, 0.04);
     std::printf("max |div| of the exact field's midpoint fluxes, 32² -> 64²: prisms %.3e -> %.3e, distorted "
-                "hexahedra %.3e -> %.3e\n", t32, t64, d32, d64);
+                "hexahedra %.3e -> %.3e\n",
+                t32, t64, d32, d64);
     EXPECT_LT(std::log2(t32 / t64), 1.2);
     EXPECT_GT(std::log2(d32 / d64), 1.7);
     // With the face fluxes of a quadratic reconstruction the error falls at every refinement (the figures of
@@ -213,10 +217,11 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
         const PolyMesh mesh = box(n, true, 0.0);
         IncompressibleFlowSettings corrected = withSmoothing(1.0, "quadratic");
         corrected.nNonOrthogonalCorrectors = 1;
-        const double e =
-            test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")), taylorGreen());
+        const double e = test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")),
+                                                taylorGreen());
         const double c = test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, corrected), taylorGreen());
-        std::printf("prisms %d x %d, faceVelocity quadratic: max error %.3e; with a corrector %.3e\n", n, n, e, c);
+        std::printf("prisms %d x %d, faceVelocity quadratic: max error %.3e; with a corrector %.3e\n", n, n,
+                    e, c);
         if (previous > 0.0) {
             EXPECT_GT(previous / e, 1.7) << n;
             EXPECT_GT(previousCorrected / c, 3.5) << n; // order > 1.8
@@ -227,29 +232,34 @@ TEST(ValidationTaylorGreenPrisms, TheErrorSitsInTheInteriorAndFallsWithTheSmooth
     IncompressibleFlowSettings linearCorrected = withSmoothing(1.0, "linear");
     linearCorrected.nNonOrthogonalCorrectors = 1;
     const auto linearError = [&](int n) {
-        return test::maxVelocityError(*taylorGreenFlow(box(n, true, 0.0), n, 1, linearCorrected), taylorGreen());
+        return test::maxVelocityError(*taylorGreenFlow(box(n, true, 0.0), n, 1, linearCorrected),
+                                      taylorGreen());
     };
     const double l32 = linearError(32), l64 = linearError(64);
-    std::printf("prisms, faceVelocity linear with a corrector: max error %.3e -> %.3e (32² -> 64²)\n", l32, l64);
+    std::printf("prisms, faceVelocity linear with a corrector: max error %.3e -> %.3e (32² -> 64²)\n", l32,
+                l64);
     EXPECT_LT(std::log2(l32 / l64), 0.5);
 }
 
-// With the face fluxes of a quadratic reconstruction (projection.faceVelocity: quadratic) the prisms converge:
-// measured max errors 7.44e-3, 1.76e-3, 7.38e-4, 3.77e-4 on 16², 32², 64², 128² (orders 2.08, 1.26, 0.97), where
-// the default's stall at 2.30e-2, 1.57e-2, 1.30e-2 (docs/validation.md); the hexahedra keep their second order.
+// With the face fluxes of a quadratic reconstruction (projection.faceVelocity: quadratic) the prisms
+// converge: measured max errors 7.44e-3, 1.76e-3, 7.38e-4, 3.77e-4 on 16², 32², 64², 128² (orders 2.08, 1.26,
+// 0.97), where the default's stall at 2.30e-2, 1.57e-2, 1.30e-2 (docs/validation.md); the hexahedra keep
+// their second order.
 TEST(TaylorGreen, SecondOrderOnPrismsWithQuadraticFaceVelocity) {
     auto error = [](int n, bool triangles) {
         const PolyMesh mesh = box(n, triangles, 0.0);
-        return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")), taylorGreen());
+        return test::maxVelocityError(*taylorGreenFlow(mesh, n, 1, withSmoothing(1.0, "quadratic")),
+                                      taylorGreen());
     };
-    test::expectSecondOrder(error(16, true), error(32, true), "on prisms, quadratic face velocity, 16 x 16 -> 32 x 32");
+    test::expectSecondOrder(error(16, true), error(32, true),
+                            "on prisms, quadratic face velocity, 16 x 16 -> 32 x 32");
     test::expectSecondOrder(error(16, false), error(32, false), "on hexahedra, quadratic face velocity");
 }
 
-// On the finer prisms the quadratic face velocity alone falls to first order (7.38e-4 -> 3.77e-4, 64² -> 128²): the
-// non-orthogonal part of the pressure gradient lags a step without a corrector, an O(Δt) = O(h) error here, as on
-// distorted hexahedra in time alone (below).  With one corrector: 7.05e-3, 1.01e-3, 1.65e-4, 3.19e-5 on 16² to
-// 128², orders 2.8, 2.6, 2.4.
+// On the finer prisms the quadratic face velocity alone falls to first order (7.38e-4 -> 3.77e-4, 64² ->
+// 128²): the non-orthogonal part of the pressure gradient lags a step without a corrector, an O(Δt) = O(h)
+// error here, as on distorted hexahedra in time alone (below).  With one
+// corrector: 7.05e-3, 1.01e-3, 1.65e-4, 3.19e-5 on 16² to 128², orders 2.8, 2.6, 2.4.
 TEST(TaylorGreen, SecondOrderOnFinePrismsWithQuadraticFaceVelocityAndACorrector) {
     auto error = [](int n) {
         IncompressibleFlowSettings s = withSmoothing(1.0, "quadratic");
@@ -260,15 +270,23 @@ TEST(TaylorGreen, SecondOrderOnFinePrismsWithQuadraticFaceVelocityAndACorrector)
                             "on prisms, quadratic face velocity and a corrector, 32 x 32 -> 64 x 64");
 }
 
-TEST(TaylorGreen, SecondOrderOnUniformHexes) { expectSecondOrder(false, 0.0); }
-TEST(TaylorGreen, SecondOrderOnDistortedHexes) { expectSecondOrder(false, 0.04); }
-TEST(TaylorGreen, SecondOrderInTimeOnUniformHexes) { expectSecondOrderInTime(false, 0.0); }
+TEST(TaylorGreen, SecondOrderOnUniformHexes) {
+    expectSecondOrder(false, 0.0);
+}
+TEST(TaylorGreen, SecondOrderOnDistortedHexes) {
+    expectSecondOrder(false, 0.04);
+}
+TEST(TaylorGreen, SecondOrderInTimeOnUniformHexes) {
+    expectSecondOrderInTime(false, 0.0);
+}
 // On non-orthogonal cells second order in time needs a non-orthogonal corrector (whose first solve starts
 // from the previous step's δp); without, the non-orthogonal part of the pressure gradient lags by a step.
 TEST(TaylorGreen, SecondOrderInTimeOnDistortedHexesWithACorrector) {
     expectSecondOrderInTime(false, 0.04, withCorrectors(1));
 }
-TEST(TaylorGreen, SecondOrderInTimeOnPrismsWithACorrector) { expectSecondOrderInTime(true, 0.0, withCorrectors(1)); }
+TEST(TaylorGreen, SecondOrderInTimeOnPrismsWithACorrector) {
+    expectSecondOrderInTime(true, 0.0, withCorrectors(1));
+}
 TEST(TaylorGreen, FirstOrderInTimeOnDistortedHexesWithoutCorrectors) {
     const double order = temporalOrder(false, 0.04, {});
     EXPECT_GT(order, 0.8);
@@ -293,7 +311,8 @@ TEST(TaylorGreen, PressureAtTheVelocitysTimeIsSecondOrderInTime) {
         return std::log2((p[0] - p[1]).cwiseAbs().maxCoeff() / (p[1] - p[2]).cwiseAbs().maxCoeff());
     };
     std::printf("pressure change at t = 0.5, dt -> dt/2 -> dt/4: order %.2f at the velocity's time, %.2f "
-                "half a step behind\n", order(now), order(half));
+                "half a step behind\n",
+                order(now), order(half));
     EXPECT_GT(order(now), 1.7);
     EXPECT_LT(order(half), 1.3);
 }
@@ -307,8 +326,8 @@ TEST(TaylorGreen, ConvectionSchemesAreSecondOrderOnUniformHexes) {
         const double e16 = taylorGreenError(16, false, 0.0, withScheme(scheme));
         const double e32 = taylorGreenError(32, false, 0.0, withScheme(scheme));
         const double e64 = taylorGreenError(64, false, 0.0, withScheme(scheme));
-        std::printf("%s: errors %.4e, %.4e, %.4e: orders %.2f, %.2f\n", scheme, e16, e32, e64, std::log2(e16 / e32),
-                    std::log2(e32 / e64));
+        std::printf("%s: errors %.4e, %.4e, %.4e: orders %.2f, %.2f\n", scheme, e16, e32, e64,
+                    std::log2(e16 / e32), std::log2(e32 / e64));
         EXPECT_GT(std::log2(e16 / e32), 1.7) << scheme;
         EXPECT_GT(std::log2(e32 / e64), 1.7) << scheme;
     }
@@ -328,11 +347,11 @@ TEST(TaylorGreen, SemiImplicitConvectionSecondOrderInTimeOnPrismsWithACorrector)
 }
 TEST(TaylorGreen, SemiImplicitConvectionSecondOrderOnDistortedHexes) {
     test::expectSecondOrder(taylorGreenError(16, false, 0.04, semiImplicit({})),
-                            taylorGreenError(32, false, 0.04, semiImplicit({})), "at t = 0.5, 16 x 16 -> 32 x 32");
+                            taylorGreenError(32, false, 0.04, semiImplicit({})),
+                            "at t = 0.5, 16 x 16 -> 32 x 32");
 }
 // The upwind-weighted implicit part of linearUpwind and limitedLinearV (their corrections deferred) too.
 TEST(TaylorGreen, SemiImplicitConvectionSchemesSecondOrderInTime) {
     for (const char* scheme : {"linearUpwind", "LUST", "limitedLinearV 1"})
         EXPECT_GT(temporalOrder(false, 0.0, semiImplicit(withScheme(scheme))), 1.7) << scheme;
 }
-

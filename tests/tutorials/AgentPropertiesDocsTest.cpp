@@ -1,6 +1,7 @@
 // The one complete list of constant/agentProperties keys, the table of docs/training.md (to which
 // docs/case-format.md points), checked against the parser both ways: every documented key is one
-// the parser reads, and every key the tutorials use (every tutorials/**/constant/agentProperties) is documented.
+// the parser reads, and every key the tutorials use (every tutorials/**/constant/agentProperties) is
+// documented.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -16,7 +16,8 @@ const std::string bashrc = std::string(DFDRL_SOURCE_DIR) + "/etc/bashrc " + DFDR
 
 /// `commands` in a bash started from / with a PATH that holds no dfdrl.
 RunResult inCleanBash(const std::string& commands) {
-    return run("cd / && env -u DFDRL_BIN -u DFDRL_DIR -u PYTHONPATH PATH=/usr/bin:/bin bash -c '" + commands + "'");
+    return run("cd / && env -u DFDRL_BIN -u DFDRL_DIR -u PYTHONPATH PATH=/usr/bin:/bin bash -c '" + commands +
+               "'");
 }
 
 } // namespace
@@ -42,9 +43,10 @@ TEST(Bashrc, PutsThePythonModuleOnPythonPathInPlaceOfAnotherBuilds) {
     const fs::path python = fs::path(DFDRL_BINARY_DIR) / "python";
     if (!fs::exists(python / "dfdrl"))
         GTEST_SKIP() << "built without the Python module (DFDRL_PYTHON=OFF)";
-    const RunResult r = inCleanBash("DFDRL_BIN=/old/bin; export PYTHONPATH=/old/python:/mine; . " + bashrc +
-                                    " && . " + bashrc + " && echo \"$PYTHONPATH\" && "
-                                    "/usr/bin/python3 -c \"import dfdrl; print(dfdrl.FlowControlEnv.__name__)\"");
+    const RunResult r = inCleanBash(
+        "DFDRL_BIN=/old/bin; export PYTHONPATH=/old/python:/mine; . " + bashrc + " && . " + bashrc +
+        " && echo \"$PYTHONPATH\" && "
+        "/usr/bin/python3 -c \"import dfdrl; print(dfdrl.FlowControlEnv.__name__)\"");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output, fs::canonical(python).string() + ":/mine\nFlowControlEnv\n");
 }

@@ -60,7 +60,8 @@ fs::path installedPrefix() {
 void expectWorkflowOutputs(const fs::path& dir, int episodes, const std::string& output) {
     for (const char* log : {"log.dfTrain", "log.dfEval", "log.dfPlot"})
         EXPECT_TRUE(fs::exists(dir / log)) << log << "\n" << output;
-    EXPECT_EQ(dfdrl::readLearningCurve(dir / "training/learningCurve.dat").rows.size(), static_cast<std::size_t>(episodes));
+    EXPECT_EQ(dfdrl::readLearningCurve(dir / "training/learningCurve.dat").rows.size(),
+              static_cast<std::size_t>(episodes));
     EXPECT_TRUE(fs::exists(dir / "training/policy"));
     EXPECT_NE(readFile(dir / "log.dfEval").find("drag reduction"), std::string::npos);
     for (const char* png : {"learning.png", "forces.png", "psd.png", "vorticity.png"})
@@ -83,11 +84,12 @@ TEST(Re100QuickTutorial, AllrunRunsTheWholeWorkflowAndAllcleanRestoresTheCase) {
 }
 
 /// The installed tutorial `name` as a user runs it on the coarse mesh (which stands in for its own), with a
-/// training of two episodes of four actions: what is checked is its Allrun and its files.  Re100 starts from the
-/// developed coarse flow (t = 4, its own plant's: it stands in for the uncontrolled run too); the others run their
-/// uncontrolled flow to t = 4 themselves, since dfTrain refuses a state of another ν.  `endTime`, `episodes`: the
-/// lines as shipped.
-void expectInstalledTutorialRuns(const std::string& name, const std::string& endTime, const std::string& episodes) {
+/// training of two episodes of four actions: what is checked is its Allrun and its files.  Re100 starts from
+/// the developed coarse flow (t = 4, its own plant's: it stands in for the uncontrolled run too); the others
+/// run their uncontrolled flow to t = 4 themselves, since dfTrain refuses a state of another ν.  `endTime`,
+/// `episodes`: the lines as shipped.
+void expectInstalledTutorialRuns(const std::string& name, const std::string& endTime,
+                                 const std::string& episodes) {
     const fs::path prefix = installedPrefix();
     const fs::path dir = copyOfTutorial(prefix / "share/dfdrl/tutorials/cylinder2D" / name);
     const std::set<std::string> before = filesBelow(dir);
@@ -123,9 +125,10 @@ TEST(Install, ThePythonModuleImportsWithTheInstallsBashrc) {
     if (!fs::exists(fs::path(DFDRL_BINARY_DIR) / "python/dfdrl"))
         GTEST_SKIP() << "built without the Python module (DFDRL_PYTHON=OFF)";
     const fs::path prefix = installedPrefix();
-    const RunResult r = run("cd / && env -u DFDRL_BIN -u PYTHONPATH PATH=/usr/bin:/bin bash -c '. " +
-                            (prefix / "share/dfdrl/etc/bashrc").string() +
-                            " && /usr/bin/python3 -c \"import dfdrl; print(dfdrl.__file__, dfdrl.__version__)\"'");
+    const RunResult r =
+        run("cd / && env -u DFDRL_BIN -u PYTHONPATH PATH=/usr/bin:/bin bash -c '. " +
+            (prefix / "share/dfdrl/etc/bashrc").string() +
+            " && /usr/bin/python3 -c \"import dfdrl; print(dfdrl.__file__, dfdrl.__version__)\"'");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_EQ(r.output.rfind((prefix / "python/dfdrl/__init__.py").string() + " 0.1.0", 0), 0u) << r.output;
     fs::remove_all(prefix);
@@ -173,7 +176,8 @@ TEST(PinballTutorial, AllrunMeshesWithGmshTrainsThreeRotationsAndAllcleanRestore
     const std::string forces = readFile(dir / "postProcessing/forceCoeffs/0/coefficient.dat");
     for (const char* column : {"omega_cylinderFront", "omega_cylinderTop", "omega_cylinderBottom"})
         EXPECT_NE(forces.find(column), std::string::npos) << column;
-    EXPECT_NE(readFile(dir / "log.dfTrain").find("actuator 2  : 'bottom', signal 'bottom' on 1 rotatingWallVelocity"),
+    EXPECT_NE(readFile(dir / "log.dfTrain")
+                  .find("actuator 2  : 'bottom', signal 'bottom' on 1 rotatingWallVelocity"),
               std::string::npos)
         << readFile(dir / "log.dfTrain");
     expectWorkflowOutputs(dir, 2, r.output);
@@ -194,10 +198,11 @@ TEST(Re100QuickTutorial, AllrunWithoutApplicationsSaysWhereToFindThemInOneLine) 
         fs::remove_all(dir);
 }
 
-// The higher-Re tutorials' time steps hold with the jets blowing (docs/validation.md, "With the jets the time step
-// must be smaller"): from the developed flow at t = 10 on gridII, one round of the tutorial's two flows with every
-// action random (warm-up), full amplitude included.  At Re 500 with the paper's 5e-4 this diverged at the lower jet
-// within a time unit.  Measured 204 s (Re 500) and 304 s (Re 1000) on a loaded machine: label validation.
+// The higher-Re tutorials' time steps hold with the jets blowing (docs/validation.md, "With the jets the time
+// step must be smaller"): from the developed flow at t = 10 on gridII, one round of the tutorial's two flows
+// with every action random (warm-up), full amplitude included.  At Re 500 with the paper's 5e-4 this diverged
+// at the lower jet within a time unit.  Measured 204 s (Re 500) and 304 s (Re 1000) on a loaded machine:
+// label validation.
 namespace {
 
 void expectRandomJetsRunAnEpisode(const std::string& name) {
@@ -216,6 +221,9 @@ void expectRandomJetsRunAnEpisode(const std::string& name) {
 
 } // namespace
 
-TEST(ValidationRe500Tutorial, RandomJetsRunAnEpisodeAtItsTimeStep) { expectRandomJetsRunAnEpisode("Re500"); }
-TEST(ValidationRe1000Tutorial, RandomJetsRunAnEpisodeAtItsTimeStep) { expectRandomJetsRunAnEpisode("Re1000"); }
-
+TEST(ValidationRe500Tutorial, RandomJetsRunAnEpisodeAtItsTimeStep) {
+    expectRandomJetsRunAnEpisode("Re500");
+}
+TEST(ValidationRe1000Tutorial, RandomJetsRunAnEpisodeAtItsTimeStep) {
+    expectRandomJetsRunAnEpisode("Re1000");
+}

@@ -16,7 +16,8 @@ namespace {
 void writeStandard(const VolField& field, const std::filesystem::path& file) {
     const PolyMesh& mesh = field.mesh();
     foam::Writer w;
-    w.header({.className = field.nComponents() == 1 ? "volScalarField" : "volVectorField", .location = "0",
+    w.header({.className = field.nComponents() == 1 ? "volScalarField" : "volVectorField",
+              .location = "0",
               .object = field.name()});
     w.dimensions("dimensions", field.dimensions());
     auto values = [&](const std::string& key, const Eigen::MatrixXd& m) {
@@ -53,16 +54,18 @@ void writeStandard(const VolField& field, const std::filesystem::path& file) {
 } // namespace
 
 int main(int argc, char** argv) {
-    return runApplication(argc, argv, "writeOpenFoamFields",
-                          "Writes the case's 0/U and 0/p with OpenFOAM's standard conditions into another case.",
-                          {{"to", true, "the OpenFOAM case folder to write 0/U and 0/p into (required)"}},
-                          [](const ApplicationArgs& args) {
-        if (!args.has("to"))
-            throw InputError("option -to OPENFOAM_CASE is required (see -help)");
-        const std::filesystem::path out = args.get("to");
-        const PolyMesh mesh = readPolyMesh(args.caseDir / "constant/polyMesh");
-        writeStandard(readVolField(args.caseDir / "0/U", "U", mesh, 3, velocityDimensions), out / "0/U");
-        writeStandard(readVolField(args.caseDir / "0/p", "p", mesh, 1, kinematicPressureDimensions), out / "0/p");
-        return 0;
-    });
+    return runApplication(
+        argc, argv, "writeOpenFoamFields",
+        "Writes the case's 0/U and 0/p with OpenFOAM's standard conditions into another case.",
+        {{"to", true, "the OpenFOAM case folder to write 0/U and 0/p into (required)"}},
+        [](const ApplicationArgs& args) {
+            if (!args.has("to"))
+                throw InputError("option -to OPENFOAM_CASE is required (see -help)");
+            const std::filesystem::path out = args.get("to");
+            const PolyMesh mesh = readPolyMesh(args.caseDir / "constant/polyMesh");
+            writeStandard(readVolField(args.caseDir / "0/U", "U", mesh, 3, velocityDimensions), out / "0/U");
+            writeStandard(readVolField(args.caseDir / "0/p", "p", mesh, 1, kinematicPressureDimensions),
+                          out / "0/p");
+            return 0;
+        });
 }

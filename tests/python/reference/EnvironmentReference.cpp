@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
         return episode(argc, argv);
     if (mode == "policy" && argc == 6)
         return policy(argv);
-    std::fprintf(stderr, "usage: pythonEnvironmentReference episode CASE STATE SEED A... | policy CASE FILE SEED N\n");
+    std::fprintf(
+        stderr, "usage: pythonEnvironmentReference episode CASE STATE SEED A... | policy CASE FILE SEED N\n");
     return 2;
 }
