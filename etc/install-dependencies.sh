@@ -11,9 +11,10 @@ set -euo pipefail
 # python3-matplotlib (with python3-numpy) is for dfPlot, the figures; it runs with /usr/bin/python3.
 # pybind11-dev, python3-dev and python3-numpy build the Python module (docs/python.md).
 # gmsh meshes the tutorials' geometries for gmshMesh (docs/gmsh.md); the tests use .msh files made once.
+# clang-format checks the sources' formatting (a test, tests/checkFormat.sh).
 packages=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libopenblas-dev
           libyaml-cpp-dev libfmt-dev libgtest-dev googletest python3-matplotlib
-          pybind11-dev python3-dev python3-numpy gmsh)
+          pybind11-dev python3-dev python3-numpy gmsh clang-format)
 for arg in "$@"; do
   case "$arg" in
     --openfoam) packages+=(openfoam python3-vtk9) ;;

@@ -82,6 +82,10 @@ add_test(NAME layering.moduleDependencies
           -DTABLE=${CMAKE_BINARY_DIR}/moduleDependencies.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/checkLayering.cmake)
 set_tests_properties(layering.moduleDependencies PROPERTIES LABELS fast)
 
+# The sources are formatted by the checked-in .clang-format (skipped without clang-format).
+add_test(NAME style.clangFormat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkFormat.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(style.clangFormat PROPERTIES LABELS fast SKIP_RETURN_CODE 77)
+
 # The flow solver links no RL code (the RL library is loaded when a case names a trained controller).
 add_test(NAME layering.flowSolverLinksNoRL
   COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:cylinderFoamDRL> -DFLOW_LIBRARY=$<TARGET_FILE:dfdrl>
