@@ -211,6 +211,45 @@ class DfPlotTest(unittest.TestCase):
             f.write(fixtures.read(os.path.join(case, "1", "U")).replace("object      U;", "object      UMean;"))
         self.plots("vorticity", case, "-mean")
 
+    def policyResults(self, case, entries):
+        """CASE/results/<entry>/ with result.dat and dfEval's forceSummary.dat: (name, state, drag
+        reduction, std C_L, mean |Q*|, mean |ΔQ*|), the jets' None for an entry evaluated before them."""
+        for name, state, drag, stdCl, q, dq in entries:
+            folder = os.path.join(self.dir, case, "results", name)
+            fixtures.write(os.path.join(folder, "result.dat"), f"name: {name}\nstate: {state}\nseed: 1\n")
+            jets = f"meanAbsQstar_jet1\t{q}\nmeanAbsChangeQstar_jet1\t{dq}\n" if q is not None else ""
+            fixtures.write(os.path.join(folder, "forceSummary.dat"), "# Force summary\n#\n# key\tvalue\n"
+                           f"meanCd\t2.95\nstdCl\t{stdCl}\ndragReduction\t{drag}\n{jets}")
+        return os.path.join(self.dir, case, "results")
+
+    def test_policiesOfSeveralCasesSideBySide(self):
+        a = self.policyResults("fixedAlpha", [("L_II-DF-seed1", "dynamicFeature", 7.05, 0.40, 0.012, 0.010),
+                                              ("L_II-vanilla-seed1", "vanilla", 6.15, 0.33, 0.008, 0.003),
+                                              ("L_III-theta150-DF-seed1", "dynamicFeature", 7.6, 0.31, 0.011, 0.007)])
+        b = self.policyResults("automaticAlpha", [("L_II-DF-seed1", "dynamicFeature", 8.9, 1.44, None, None)])
+        png = os.path.join(self.dir, "policies.png")
+        r = self.run_dfPlot("policies", "-results", f"fixed={a}/L_II-*", "-results", b, "-uncontrolledStdCl", "0.72",
+                            "-output", png)
+        self.assertPlots(r, png, (1800, 750))
+        dfPlot = loadDfPlot()
+        label, entries = dfPlot.policyFolders(f"fixed={a}/L_II-*")  # the pattern picks the L_II entries
+        self.assertEqual((label, [os.path.basename(e) for e in entries]),
+                         ("fixed", ["L_II-DF-seed1", "L_II-vanilla-seed1"]))
+        self.assertEqual(dfPlot.policyFolders(b)[0], "automaticAlpha")  # a results/ folder: its case's name
+        p = dfPlot.readPolicy(entries[1])
+        self.assertEqual((p["state"], p["dragReduction"], p["stdCl"], p["meanAbsQ"], p["meanAbsChange"]),
+                         ("vanilla", 6.15, 0.33, 0.008, 0.003))
+        self.assertTrue(np.isnan(dfPlot.readPolicy(os.path.join(b, "L_II-DF-seed1"))["meanAbsQ"]))
+        # bad input: a folder without entries, an entry without its lift, no -results at all
+        self.assertFails(self.run_dfPlot("policies", "-results", self.dir, "-output", png), self.dir,
+                         "no results folder")
+        summary = os.path.join(b, "L_II-DF-seed1", "forceSummary.dat")
+        fixtures.write(summary, "# key\tvalue\ndragReduction\t8.9\n")
+        self.assertFails(self.run_dfPlot("policies", "-results", b, "-output", png), summary, "no stdCl")
+        r = self.run_dfPlot("policies", "-output", png)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("-results", r.stderr)
+
     def test_allPlotsOfATrainedCase(self):
         case = fixtures.trainingCase(self.dir)
         fixtures.boxMesh(case)

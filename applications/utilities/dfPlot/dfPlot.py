@@ -8,6 +8,7 @@
     dfPlot forces    [-case DIR] [-controlled FILE] [-uncontrolled FILE] [-from T] [-to T] [-lead T]
     dfPlot psd       [-case DIR] [-controlled FILE] [-uncontrolled FILE] [-StMax S]
     dfPlot sweep     [-case DIR] [-summary FILE]
+    dfPlot policies  -results [LABEL=]PATH ... [-uncontrolledStdCl S]
     dfPlot vorticity [-case DIR] [-time T] [-mean] [-evaluation] [-range W] [-window X0,X1[,Y0,Y1]]
     dfPlot all       [-case DIR]          # every plot the case's files allow, into DIR/plots/
 
@@ -1063,6 +1064,90 @@ def plotSweep(args):
 
 
 # --------------------------------------------------------------------------------------------------
+# policies: evaluated policies of several cases side by side (the lift experiments)
+# --------------------------------------------------------------------------------------------------
+
+def policyFolders(spec):
+    """-results [LABEL=]PATH: PATH is one finished entry's results folder (with result.dat), a folder of
+    them (a reference case's results/), or a glob pattern of either (`results/L_II-DF-seed*`); returns
+    the label and the entries' folders, sorted."""
+    label, sep, path = spec.partition("=")
+    if not sep:  # the case's name for its results/, else the folder's own
+        path = spec
+        name = os.path.basename(os.path.abspath(path))
+        label = os.path.basename(os.path.dirname(os.path.abspath(path))) if name == "results" else name
+    entries = []
+    for match in sorted(glob.glob(path)) if glob.has_magic(path) else [path]:
+        if os.path.isfile(os.path.join(match, "result.dat")):
+            entries.append(match)
+        else:
+            entries += sorted(d for d in glob.glob(os.path.join(match, "*"))
+                              if os.path.isfile(os.path.join(d, "result.dat")))
+    if not entries:
+        raise PlotError(f"{path}: no results folder (a result.dat) in it or under it")
+    return label, entries
+
+
+def readPolicy(entry):
+    """dfEval's figures of an entry's final policy (its forceSummary.dat) and the entry's state."""
+    t = Table(os.path.join(entry, "forceSummary.dat"), text=True)
+    t.require("key", "value")
+    values = dict(zip(t.text("key"), t.text("value")))
+    for key in ("dragReduction", "stdCl"):
+        if key not in values:
+            raise PlotError(f"{t.path}: no {key}")
+    number = lambda key: float(values.get(key, "nan"))
+    result = os.path.join(entry, "result.dat")
+    with open(result, encoding="utf-8", errors="replace") as f:
+        m = re.search(r"^state:\s*(\S+)", f.read(), re.M)
+    if not m:
+        raise PlotError(f"{result}: no state")
+    return {"state": m.group(1), "dragReduction": number("dragReduction"), "stdCl": number("stdCl"),
+            "meanAbsQ": number("meanAbsQstar_jet1"), "meanAbsChange": number("meanAbsChangeQstar_jet1")}
+
+
+def plotPolicies(args):
+    specs = args.list("results")
+    if not specs:
+        raise UsageError("policies needs at least one -results [LABEL=]PATH")
+    groups = {}  # label -> its policies, in the order given
+    for spec in specs:
+        label, entries = policyFolders(spec)
+        groups.setdefault(label, []).extend(readPolicy(e) for e in entries)
+    fig = figure(12, 5)
+    axes = fig.subplots(1, 2)
+    markers = {"dynamicFeature": "o", "vanilla": "s"}
+    jets = False
+    for k, (label, policies) in enumerate(groups.items()):
+        colour = GROUP_COLOURS[k % len(GROUP_COLOURS)]
+        states = [s for s in markers if any(p["state"] == s for p in policies)]
+        for state in states:
+            mine = [p for p in policies if p["state"] == state]
+            name = f"{label}, {stateLabel(state)}" if len(states) > 1 or state != "dynamicFeature" else label
+            kw = dict(ls="none", marker=markers[state], ms=7, color=colour, alpha=0.85, label=name)
+            axes[0].plot([p["stdCl"] for p in mine], [p["dragReduction"] for p in mine], **kw)
+            recorded = [p for p in mine if np.isfinite(p["meanAbsQ"]) and np.isfinite(p["meanAbsChange"])]
+            jets = jets or bool(recorded)
+            axes[1].plot([p["meanAbsQ"] for p in recorded], [p["meanAbsChange"] for p in recorded], **kw)
+    uncontrolled = args.number("uncontrolledStdCl", None)
+    if uncontrolled is not None:
+        axes[0].axvline(uncontrolled, color="k", ls="--", lw=1, label="uncontrolled std $C_L$")
+    axes[0].set_xlabel(r"std $C_L$ (dfEval) [-]")
+    axes[0].set_ylabel("drag reduction (dfEval) [%]")
+    axes[0].set_title("drag against lift, one marker per policy", fontsize=9)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[1].set_xlabel(r"mean $|Q^*|$ of jet 1 at the actions' ends [-]")
+    axes[1].set_ylabel(r"mean $|\Delta Q^*|$ between actions [-]")
+    axes[1].set_title("how hard and how abruptly the jets blow", fontsize=9)
+    if not jets:
+        axes[1].text(0.5, 0.5, "no jet statistics in the forceSummary.dat files\n(entries evaluated before "
+                     "dfEval recorded them)", transform=axes[1].transAxes, ha="center", va="center", fontsize=8.5,
+                     color="0.4")
+    fig.suptitle(figureTitle(args, "Evaluated policies"))
+    save(fig, args.output("policies"), args.dpi)
+
+
+# --------------------------------------------------------------------------------------------------
 # vorticity: ω_z of a written time on the mesh
 # --------------------------------------------------------------------------------------------------
 
@@ -1549,6 +1634,11 @@ PLOTS = {
         ("StMax", "S", "upper end of the St axis (default: 2)")]),
     "sweep": (plotSweep, "A probeSweep's results against θ (L_III) and N (L_II), per state.", [
         ("summary", "FILE", "the sweep's table (default: <case>/sweep/summary.dat)")]),
+    "policies": (plotPolicies, "Evaluated policies of several cases: drag reduction against std C_L, and the "
+                 "jets' mean |Q*| against their change between actions, one marker per policy.", [
+        ("results", "[LABEL=]PATH", "a finished entry's results folder or a case's results/ (all its entries); "
+         "repeat it; the entries of one LABEL share a colour, DF and vanilla their marker"),
+        ("uncontrolledStdCl", "S", "the uncontrolled flow's std C_L, drawn as a line")]),
     "vorticity": (plotVorticity, "Vorticity ω_z of a written time on the mesh's cells.", [
         ("time", "T", "the written time (default: latestTime)"),
         ("mean", None, "the time average: ω of UMean, which the fieldAverage function object writes"),
