@@ -1,5 +1,6 @@
 #include "finiteVolume/FluxReconstruction.hpp"
 
+#include <array>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -29,10 +30,14 @@ FluxReconstruction::FluxReconstruction(const FvGeometry& geo) : geo_(geo) {
         T[own[b.face]] += S[b.face] * unitNormals_[b.face].transpose();
 
     const Eigen::Vector3i& resolved = mesh.solutionDirections();
-    inverse_.resize(n);
+    for (int d = 0; d < 3; ++d)
+        if (resolved[d])
+            directions_[nDirections_++] = d;
+    const int nd = nDirections_;
+    inverse_.resize(static_cast<std::size_t>(n) * nd * nd);
     for (Label P = 0; P < n; ++P) {
         for (int d = 0; d < 3; ++d)
-            if (!resolved[d]) { // a unit diagonal keeps T invertible; the result is zeroed below
+            if (!resolved[d]) { // a unit diagonal keeps T invertible; only the resolved block is kept
                 T[P].row(d).setZero();
                 T[P].col(d).setZero();
                 T[P](d, d) = 1.0;
@@ -41,32 +46,65 @@ FluxReconstruction::FluxReconstruction(const FvGeometry& geo) : geo_(geo) {
         if (!(std::abs(T[P].determinant()) > 1e-12 * scale * scale * scale))
             throw Error(fmt::format(
                 "flux reconstruction: the faces of cell {} do not span the resolved directions", P));
-        inverse_[P] = T[P].inverse();
-        for (int d = 0; d < 3; ++d)
-            if (!resolved[d])
-                inverse_[P](d, d) = 0.0;
+        const Eigen::Matrix3d inverse = T[P].inverse();
+        for (int i = 0; i < nd; ++i)
+            for (int j = 0; j < nd; ++j)
+                inverse_[(static_cast<std::size_t>(P) * nd + i) * nd + j] =
+                    inverse(directions_[i], directions_[j]);
     }
 }
 
-void FluxReconstruction::reconstruct(const Eigen::VectorXd& faceFlux, CellGradients& r) const {
-    const PolyMesh& mesh = geo_.mesh();
+namespace {
+
+// r_P = T_P⁻¹ Σ_f n_f F_f over the ND resolved directions dirs only (the others are zero), as the
+// gradients do: in 2D a third of the face sums are left out, and the cells' loop, which the
+// loads of T_P⁻¹ bound, reads 4 numbers per cell instead of 9.
+template <int ND>
+void reconstructResolved(const FvGeometry& geo, const std::vector<Vector>& normals,
+                         const std::vector<double>& inverse, const int* dirs, const Eigen::VectorXd& faceFlux,
+                         Eigen::MatrixXd& sums, CellGradients& r) {
+    const PolyMesh& mesh = geo.mesh();
     const Label n = mesh.nCells();
     const auto& own = mesh.owner();
-    // Σ_f n_f F_f first, in three columns: the same sign from both sides, since n_f F_f does
-    // not change when the face's orientation does.
-    sums_.setZero(n, 3);
-    double* sum[3] = {sums_.col(0).data(), sums_.col(1).data(), sums_.col(2).data()};
-    accumulateFaceSums<3>(mesh, {sum[0], sum[1], sum[2]}, {1.0, 1.0, 1.0},
-                          [&](Label f, Label, Label, double* v) {
-                              for (int d = 0; d < 3; ++d)
-                                  v[d] = unitNormals_[f][d] * faceFlux[f];
-                          });
-    for (const auto& b : geo_.activeBoundaryFaces())
-        for (int d = 0; d < 3; ++d)
-            sum[d][own[b.face]] += unitNormals_[b.face][d] * faceFlux[b.face];
+    // Σ_f n_f F_f first, one column per direction: the same sign from both sides, since n_f F_f
+    // does not change when the face's orientation does.
+    sums.setZero(n, ND);
+    std::array<double*, ND> sum;
+    std::array<double, ND> sameSign;
+    for (int j = 0; j < ND; ++j) {
+        sum[j] = sums.col(j).data();
+        sameSign[j] = 1.0;
+    }
+    accumulateFaceSums<ND>(mesh, sum, sameSign, [&](Label f, Label, Label, double* v) {
+        for (int j = 0; j < ND; ++j)
+            v[j] = normals[f][dirs[j]] * faceFlux[f];
+    });
+    for (const auto& b : geo.activeBoundaryFaces())
+        for (int j = 0; j < ND; ++j)
+            sum[j][own[b.face]] += normals[b.face][dirs[j]] * faceFlux[b.face];
     r.resize(n, 3);
-    for (Label P = 0; P < n; ++P)
-        Eigen::Map<Vector>(r.data() + 3 * P) = inverse_[P] * Vector(sum[0][P], sum[1][P], sum[2][P]);
+    const double* Ti = inverse.data();
+    for (Label P = 0; P < n; ++P, Ti += ND * ND) {
+        double* row = r.data() + 3 * P;
+        row[0] = row[1] = row[2] = 0.0;
+        for (int i = 0; i < ND; ++i) {
+            double x = 0.0;
+            for (int j = 0; j < ND; ++j)
+                x += Ti[ND * i + j] * sum[j][P];
+            row[dirs[i]] = x;
+        }
+    }
+}
+
+} // namespace
+
+void FluxReconstruction::reconstruct(const Eigen::VectorXd& faceFlux, CellGradients& r) const {
+    if (nDirections_ == 2)
+        reconstructResolved<2>(geo_, unitNormals_, inverse_, directions_.data(), faceFlux, sums_, r);
+    else if (nDirections_ == 3)
+        reconstructResolved<3>(geo_, unitNormals_, inverse_, directions_.data(), faceFlux, sums_, r);
+    else
+        reconstructResolved<1>(geo_, unitNormals_, inverse_, directions_.data(), faceFlux, sums_, r);
 }
 
 } // namespace dfdrl

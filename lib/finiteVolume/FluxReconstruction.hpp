@@ -8,6 +8,7 @@
 // face fluxes: with the cell gradient of δp instead (least squares), the two differ by the
 // non-orthogonal part k_f·∇δp that the compact face correction leaves out, and on the O-grid's
 // 42° cells that mismatch grows into a blow-up unless a second pressure solve removes it.
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,9 +28,11 @@ public:
 
 private:
     const FvGeometry& geo_;
-    std::vector<Vector> unitNormals_;      // S_f/|S_f| on every face
-    std::vector<Eigen::Matrix3d> inverse_; // T_P⁻¹, zero in unresolved directions
-    mutable Eigen::MatrixXd sums_;         // work: Σ_f n_f F_f by component
+    std::vector<Vector> unitNormals_; // S_f/|S_f| on every face
+    std::array<int, 3> directions_{}; // the resolved directions, nDirections_ of them
+    int nDirections_ = 0;
+    std::vector<double> inverse_;  // T_P⁻¹ in the resolved directions, row-major, per cell
+    mutable Eigen::MatrixXd sums_; // work: Σ_f n_f F_f by component
 };
 
 } // namespace dfdrl

@@ -137,9 +137,15 @@ void IncompressibleFlow::faceNormalGradient(const VolField& q, const CellGradien
     const auto& k = geo_.nonOrthCorrection();
     const Eigen::MatrixXd& qc = q.cells();
     const Eigen::MatrixXd& qb = q.boundary();
-    G.setZero(mesh_.nFaces()); // 0 where the velocity is prescribed: the flux is final there
+    // Every internal face is written below; the boundary's stay 0 where the velocity is prescribed
+    // (the flux is final there).
+    G.resize(mesh_.nFaces());
+    G.tail(mesh_.nFaces() - nI).setZero();
     for (Label f = 0; f < nI; ++f)
-        G[f] = a[f] * (qc(nei[f], 0) - qc(own[f], 0)) + (grad ? nonOrthFlux(f, *grad, 0) : 0.0);
+        G[f] = a[f] * (qc(nei[f], 0) - qc(own[f], 0));
+    if (grad) // over the faces the pressure equation corrects (addNonOrthogonalPart), a third of gridII's
+        for (const Label f : geo_.nonOrthogonalFaces())
+            G[f] += nonOrthFlux(f, *grad, 0);
     for (const auto& b : geo_.activeBoundaryFaces())
         if (pressureFixedPatch_[b.patch]) {
             const Label f = b.face, P = own[f];
@@ -232,13 +238,9 @@ void IncompressibleFlow::updateCellTimeScales() {
     const Label n = mesh_.nCells();
     if (!fluxSumsCurrent_) { // after a restart or a restored state: Σ|φ| as correct() sums it, in its order
         const auto& own = mesh_.owner();
-        const auto& nei = mesh_.neighbour();
         sumAbsPhi_.setZero(n);
-        for (Label f = 0; f < mesh_.nInternalFaces(); ++f) {
-            const double absPhi = std::abs(phi_[f]);
-            sumAbsPhi_[own[f]] += absPhi;
-            sumAbsPhi_[nei[f]] += absPhi;
-        }
+        accumulateFaceSums<1>(mesh_, {sumAbsPhi_.data()}, {1.0},
+                              [&](Label f, Label, Label, double* v) { v[0] = std::abs(phi_[f]); });
         for (const auto& b : geo_.activeBoundaryFaces())
             sumAbsPhi_[own[b.face]] += std::abs(phi_[b.face]);
         fluxSumsCurrent_ = true;
@@ -324,8 +326,6 @@ template <ConvectionKind K, int NC, bool SemiImplicit> void IncompressibleFlow::
     const Eigen::MatrixXd& Ub = U_.boundary();
     const double gammaCompact = 0.5 * settings_.nu, gammaNonOrth = settings_.nu;
     const bool nonOrth = !geo_.isOrthogonal();
-    conv_.setZero();
-    rhsU_.setZero();
     // One pass over the faces for both: the convective flux φ_f u_f and the compact diffusive
     // flux γc a_f (u_N − u_P) of each component; γn k_f·(∇u)_f on the non-orthogonal faces after.
     int comps[NC];
@@ -335,6 +335,8 @@ template <ConvectionKind K, int NC, bool SemiImplicit> void IncompressibleFlow::
     for (int i = 0; i < NC; ++i) {
         comps[i] = components_[i];
         u[i] = U.col(comps[i]).data();
+        conv_.col(comps[i]).setZero(); // the other components' columns stay zero from the start
+        rhsU_.col(comps[i]).setZero();
         sums[i] = conv_.col(comps[i]).data();
         sums[NC + i] = rhsU_.col(comps[i]).data();
         fluxSign[i] = fluxSign[NC + i] = -1.0;
@@ -685,8 +687,6 @@ void IncompressibleFlow::correct(bool updatePressure) {
     ScopedTimer t(timers_["correct"]);
     const double dt = time_.deltaT();
     const auto& own = mesh_.owner();
-    const auto& nei = mesh_.neighbour();
-    const Label nI = mesh_.nInternalFaces();
     const Eigen::MatrixXd& dp = dp_.cells();
 
     dp_.evaluateBoundary();
@@ -695,15 +695,12 @@ void IncompressibleFlow::correct(bool updatePressure) {
     faceNormalGradient(dp_, correctedNonOrth_ ? &gradDp_ : nullptr, faceCorrection_);
     sumAbsPhi_.setZero(mesh_.nCells());
     netPhi_.setZero(mesh_.nCells());
-    for (Label f = 0; f < nI; ++f) {
-        const Label P = own[f], N = nei[f];
-        phi_[f] = phiStar_[f] - dt * faceCorrection_[f];
-        const double absPhi = std::abs(phi_[f]);
-        sumAbsPhi_[P] += absPhi;
-        sumAbsPhi_[N] += absPhi;
-        netPhi_[P] += phi_[f];
-        netPhi_[N] -= phi_[f];
-    }
+    accumulateFaceSums<2>(mesh_, {sumAbsPhi_.data(), netPhi_.data()}, {1.0, -1.0},
+                          [&](Label f, Label, Label, double* v) {
+                              phi_[f] = phiStar_[f] - dt * faceCorrection_[f];
+                              v[0] = std::abs(phi_[f]);
+                              v[1] = phi_[f];
+                          });
     for (const auto& b : geo_.activeBoundaryFaces()) {
         const Label f = b.face, P = own[f];
         phi_[f] = phiStar_[f] - dt * faceCorrection_[f];

@@ -2,6 +2,9 @@
 // the code before the actuators became a list (main at 9cda5b9, issue 16; GCC 12, Release, x86-64:
 // another compiler or CPU may round differently, then re-measure with that commit), asserted here
 // so that any change to how actions reach the jets that alters the single-actuator case fails.
+// The environment episode's hexadecimal numbers were re-measured on 2026-12-25, when the flow
+// solver's face sums changed their order of addition (the commit that changed this comment; the
+// other tests' 10 digits did not move); both forms still give the same bits.
 // Doubles are compared as hexadecimal floats (every bit); the applications' files as the text they
 // write (the written amplitudes are the shortest text that reads back to the same double).
 //
@@ -102,21 +105,21 @@ TEST(PaperCaseReference, EnvironmentEpisodeIsBitForBitTheSame) {
         }
         // reward, C_D, C_L, Q* and amplitude of each action
         const std::vector<std::string> expected{
-            "-0x1.2d4fbbf9c0386p-4 0x1.9cb83be223aa9p+1 "
-            "-0x1.f9d46163a2cb4p-4 0x1.400a87088c8ebp-4 0x1.57d1a0800b9efp+0",
-            "-0x1.44ccbae34af72p-2 0x1.a16a0853a9f8bp+1 0x1.18b3a579efac4p+1 "
-            "-0x1.a76c3344026e4p-5 -0x1.c6e196fdde3cfp-1",
-            "-0x1.8e95ce27f887fp-4 0x1.9f0eda744a86p+1 -0x1.6d257040a1cd6p-3 "
-            "0x1.a65b676c8bcb7p-6 0x1.c5bc86a2bcd9ap-2",
-            "-0x1.8c861b1f68a32p-3 0x1.983645f86db3cp+1 0x1.ad1a48c39c1b2p+0 "
-            "-0x1.630e9bc5be0c2p-4 -0x1.7d6fb3be8a296p+0",
-            "-0x1.d67ecebb3fe9ap-4 0x1.92abdbf92b64cp+1 "
-            "-0x1.525230028f74bp+0 0x1.5ff104c6aa3abp-5 0x1.7a16dacb9e7b9p-1",
-            "0x1.587167851bf54p-6 0x1.918b07c03294cp+1 -0x1.a03962856c15fp-5 "
-            "0x1.d056fbe34f2cap-13 0x1.f2d69b4b23635p-9"};
+            "-0x1.2d4fbbf9c0324p-4 0x1.9cb83be223aa1p+1 "
+            "-0x1.f9d46163a32d4p-4 0x1.400a87088c8ebp-4 0x1.57d1a0800b9efp+0",
+            "-0x1.44ccbae34aeffp-2 0x1.a16a0853a9f79p+1 "
+            "0x1.18b3a579efae2p+1 -0x1.a76c3344026e4p-5 -0x1.c6e196fdde3cfp-1",
+            "-0x1.8e95ce27f896ep-4 0x1.9f0eda744a872p+1 "
+            "-0x1.6d257040a1827p-3 0x1.a65b676c8bcb7p-6 0x1.c5bc86a2bcd9ap-2",
+            "-0x1.8c861b1f68b64p-3 0x1.983645f86db41p+1 "
+            "0x1.ad1a48c39c2bap+0 -0x1.630e9bc5be0c2p-4 -0x1.7d6fb3be8a296p+0",
+            "-0x1.d67ecebb3fca1p-4 0x1.92abdbf92b649p+1 "
+            "-0x1.525230028f63cp+0 0x1.5ff104c6aa3abp-5 0x1.7a16dacb9e7b9p-1",
+            "0x1.587167851c716p-6 0x1.918b07c032944p+1 "
+            "-0x1.a03962856a21dp-5 0x1.d056fbe34f2cap-13 0x1.f2d69b4b23635p-9"};
         EXPECT_EQ(got, expected);
         ASSERT_EQ(last.size(), 1);
-        EXPECT_EQ(hex(last[0]), "-0x1.30dba5a646637p-2");
+        EXPECT_EQ(hex(last[0]), "-0x1.30dba5a642044p-2");
         removeUnlessFailed(dir);
     }
 }
