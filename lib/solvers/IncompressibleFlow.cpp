@@ -491,10 +491,15 @@ void IncompressibleFlow::predictVelocity() {
         const double c0 = haveOld_ ? 1.5 : 1.0, c1 = haveOld_ ? -0.5 : 0.0;
         // the cells' pressure gradient of pⁿ⁻½, left by correct() (or setTime)
         const CellGradients& force = cellPressureGradient();
-        for (Label P = 0; P < n; ++P)
-            for (int c : components_)
-                rhsU_(P, c) += V[P] / dt * U_.cells()(P, c) - c0 * conv_(P, c) - c1 * convOld_(P, c) -
-                               V[P] * force(P, c);
+        for (int c : components_) { // by columns: the loop over the cells vectorises
+            double* rhs = rhsU_.col(c).data();
+            const double* u = U_.cells().col(c).data();
+            const double* conv = conv_.col(c).data();
+            const double* convOld = convOld_.col(c).data();
+            const double* g = force.data() + c; // row-major: 3 per cell
+            for (Label P = 0; P < n; ++P)
+                rhs[P] += V[P] / dt * u[P] - c0 * conv[P] - c1 * convOld[P] - V[P] * g[3 * P];
+        }
     }
 
     // Boundary values at tⁿ⁺¹ enter the implicit half.
