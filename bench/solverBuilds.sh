@@ -13,7 +13,7 @@
 #
 # Prints per run the user CPU seconds and the solver's ms per step, then per build the median user
 # seconds and the median of the per-round ratios to BIN_A (below 1: faster than BIN_A), and whether
-# the builds' force files are identical.
+# the builds' postProcessing files (forces, probes) are identical.
 set -euo pipefail
 rounds=3
 pause=0
@@ -57,8 +57,8 @@ for r in $(seq "$rounds"); do
     user[$r,$i]=$u
     printf '%-40s round %d: %6.2f s user, %s ms per step\n' "${bins[$i]}" "$r" "$u" \
       "$(sed -n 's/.*: \([0-9.]*\) ms per step.*/\1/p' "$run/log")"
-    mkdir -p "$work/forces$i"
-    find "$run/postProcessing" -name coefficient.dat -exec cp {} "$work/forces$i/" \; 2> /dev/null || true
+    rm -rf "$work/forces$i"
+    [[ -d $run/postProcessing ]] && cp -r "$run/postProcessing" "$work/forces$i" || mkdir -p "$work/forces$i"
   done
 done
 
@@ -69,7 +69,7 @@ for i in "${!bins[@]}"; do
   ratio=$(for r in $(seq "$rounds"); do awk -v a="${user[$r,0]}" -v b="${user[$r,$i]}" 'BEGIN {print b / a}'; done | median)
   same=""
   if [[ $i -gt 0 ]]; then
-    if diff -rq "$work/forces0" "$work/forces$i" > /dev/null; then same=", forces identical"; else same=", forces differ"; fi
+    if diff -rq "$work/forces0" "$work/forces$i" > /dev/null; then same=", postProcessing identical"; else same=", postProcessing differs"; fi
   fi
   printf '%-40s median %6.2f s user, median ratio to the first %.3f%s\n' "${bins[$i]}" "$m" "$ratio" "$same"
 done
