@@ -68,26 +68,28 @@ void BiCgStabSolver::setMatrix(const SparseMatrix& A) {
 void BiCgStabSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) {
     DFDRL_ASSERT(B.rows() == static_cast<Eigen::Index>(inverseDiagonal_.size()) && X.rows() == B.rows() &&
                  X.cols() == B.cols());
+    int most = 0;
     for (Eigen::Index first = 0; first < B.cols(); first += maxColumnsPerPass) {
         switch (std::min<Eigen::Index>(B.cols() - first, maxColumnsPerPass)) {
         case 1:
-            solveColumns<1>(B, X, first);
+            most = std::max(most, solveColumns<1>(B, X, first));
             break;
         case 2:
-            solveColumns<2>(B, X, first);
+            most = std::max(most, solveColumns<2>(B, X, first));
             break;
         default:
-            solveColumns<3>(B, X, first);
+            most = std::max(most, solveColumns<3>(B, X, first));
         }
     }
+    iterations_.add(most);
 }
 
 // Van der Vorst's BiCGStab, preconditioned on the right by D⁻¹ (so the residual checked is the true one),
 // for the columns [first, first + M) of X at once.  A column whose recurrence breaks down (ρ = (r̂, r) or
 // ω near zero) restarts with its current residual as r̂.
 template <int M>
-void BiCgStabSolver::solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X,
-                                  Eigen::Index first) {
+int BiCgStabSolver::solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X,
+                                 Eigen::Index first) {
     using Scalars = std::array<double, M>;
     const int n = static_cast<int>(inverseDiagonal_.size());
     const std::size_t size = std::size_t(n) * M;
@@ -228,6 +230,7 @@ void BiCgStabSolver::solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Ei
     for (int i = 0; i < n; ++i)
         for (int c = 0; c < M; ++c)
             X(i, first + c) = x[i * M + c];
+    return iterations;
 }
 
 std::string BiCgStabSolver::description() const {

@@ -24,14 +24,16 @@ public:
     void solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) override;
     std::string description() const override;
     bool acceptsNonSymmetric() const override { return true; }
+    const IterationCount* iterations() const override { return &iterations_; }
 
     /// How many right-hand sides one pass serves (X's columns are taken in groups of at most this).
     static constexpr int maxColumnsPerPass = 3;
 
 private:
+    /// Returns the iterations it took.
     template <int M>
-    void solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X,
-                      Eigen::Index first);
+    int solveColumns(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X,
+                     Eigen::Index first);
 
     LinearSolverSettings settings_;
     // A by rows: the solver reads a row's entries together (no scatter), from a column-major input.
@@ -40,6 +42,7 @@ private:
     std::vector<int> inputOuter_, inputInner_;        // the input's pattern, to recognise it next time
     std::vector<double> values_, inverseDiagonal_;
     std::vector<double> work_; // the iteration's vectors, interleaved
+    IterationCount iterations_;
 };
 
 } // namespace dfdrl

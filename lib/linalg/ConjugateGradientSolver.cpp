@@ -18,6 +18,7 @@ void ConjugateGradientSolver::setMatrix(const SparseMatrix& A) {
 
 void ConjugateGradientSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B,
                                     Eigen::Ref<Eigen::MatrixXd> X) {
+    int most = 0;
     for (Eigen::Index j = 0; j < B.cols(); ++j) {
         // warm start from the previous solution held in X
         const Eigen::VectorXd guess = X.col(j);
@@ -26,7 +27,9 @@ void ConjugateGradientSolver::solve(const Eigen::Ref<const Eigen::MatrixXd>& B,
             throw Error(
                 fmt::format("conjugateGradient: no convergence to {:g} in {} iterations (residual {:g})",
                             settings_.tolerance, settings_.maxIterations, cg_.error()));
+        most = std::max(most, static_cast<int>(cg_.iterations()));
     }
+    iterations_.add(most);
 }
 
 std::string ConjugateGradientSolver::description() const {

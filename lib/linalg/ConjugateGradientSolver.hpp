@@ -13,12 +13,14 @@ public:
     void setMatrix(const SparseMatrix& A) override;
     void solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) override;
     std::string description() const override;
+    const IterationCount* iterations() const override { return &iterations_; }
 
 private:
     LinearSolverSettings settings_;
     SparseMatrix A_;
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>>
         cg_;
+    IterationCount iterations_;
 };
 
 } // namespace dfdrl

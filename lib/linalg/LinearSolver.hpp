@@ -4,6 +4,7 @@
 // definite and constant: setMatrix() does the expensive work (ordering, factorisation) once and solve()
 // is called every step.  Semi-implicit convection makes the velocity matrix non-symmetric and new
 // every step; only solvers that acceptsNonSymmetric() take it.
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,20 @@ namespace dfdrl {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+/// The iterations an iterative solver took, over all its solves (a call of solve() is one solve,
+/// whatever the number of right-hand sides it serves at once).
+struct IterationCount {
+    long solves = 0;
+    long total = 0;
+    int most = 0;
+    void add(int n) {
+        ++solves;
+        total += n;
+        most = std::max(most, n);
+    }
+    double mean() const { return solves ? double(total) / double(solves) : 0.0; }
+};
+
 class LinearSolver {
 public:
     virtual ~LinearSolver() = default;
@@ -26,6 +41,9 @@ public:
     virtual void solve(const Eigen::Ref<const Eigen::MatrixXd>& B, Eigen::Ref<Eigen::MatrixXd> X) = 0;
     virtual std::string description() const = 0;
     virtual bool acceptsNonSymmetric() const { return false; }
+    /// Iterative solvers: the iterations of the solves so far (OpenFOAM's "No Iterations"); direct
+    /// solvers have none.
+    virtual const IterationCount* iterations() const { return nullptr; }
 };
 
 struct LinearSolverSettings {

@@ -266,6 +266,19 @@ std::string IncompressibleFlow::describeSolvers() const {
     return s;
 }
 
+std::vector<std::string> IncompressibleFlow::solverIterations() const {
+    std::vector<std::string> lines;
+    const auto add = [&](const std::string& name, const LinearSolver& solver) {
+        if (const IterationCount* count = solver.iterations(); count && count->solves > 0)
+            lines.push_back(
+                fmt::format("{}: {:.2f} per solve (at most {})", name, count->mean(), count->most));
+    };
+    add("p", *pressureSolver_);
+    for (std::size_t g = 0; g < componentGroups_.size(); ++g)
+        add(fmt::format("U{}", fmt::join(componentGroups_[g], ",")), *velocitySolvers_[g]);
+    return lines;
+}
+
 void IncompressibleFlow::setTime(double t, long index) {
     time_.setTime(t, index);
     updateBoundaries();

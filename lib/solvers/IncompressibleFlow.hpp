@@ -189,6 +189,9 @@ public:
     const StepReport& lastStep() const { return report_; }
     const PhaseTimers& timers() const { return timers_; }
     std::string describeSolvers() const;
+    /// The iterative solvers' iterations so far, one entry per solver, e.g. "U0,1: 4.2 per solve (at
+    /// most 7)"; empty when every solver is direct.
+    std::vector<std::string> solverIterations() const;
 
 private:
     void buildMatrices();

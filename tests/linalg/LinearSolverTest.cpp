@@ -129,6 +129,38 @@ TEST(BiCgStabSolver, ColumnsConvergeIndependently) {
     }
 }
 
+// The iterations a solver reports (cylinderFoamDRL's closing summary prints them): a solve counts once
+// whatever its columns, with the iterations of its slowest column; a guess that already solves the system
+// takes none; a direct solver has no count.
+TEST(LinearSolvers, IterativeSolversCountTheirIterations) {
+    const int m = 30, n = m * m;
+    const SparseMatrix A = gridOperator(m, 0.3);
+    LinearSolverSettings settings;
+    settings.tolerance = 1e-10;
+    for (const std::string name : {"biCGStab", "conjugateGradient"}) {
+        auto solver = linearSolvers().create(name, {}, settings);
+        solver->setMatrix(A);
+        ASSERT_NE(solver->iterations(), nullptr) << name;
+        EXPECT_EQ(solver->iterations()->solves, 0) << name;
+        const Eigen::MatrixXd xExact = Eigen::MatrixXd::Random(n, 2);
+        const Eigen::MatrixXd b = A * xExact;
+        Eigen::MatrixXd far = Eigen::MatrixXd::Zero(n, 2);
+        solver->solve(b, far);
+        const IterationCount first = *solver->iterations();
+        EXPECT_EQ(first.solves, 1) << name;
+        EXPECT_GT(first.most, 2) << name;
+        EXPECT_EQ(first.total, first.most) << name;
+        Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, 2);
+        solver->solve(Eigen::MatrixXd::Zero(n, 2), zero); // solved by its guess
+        const IterationCount& both = *solver->iterations();
+        EXPECT_EQ(both.solves, 2) << name;
+        EXPECT_EQ(both.total, first.total) << name;
+        EXPECT_EQ(both.most, first.most) << name;
+        EXPECT_DOUBLE_EQ(both.mean(), 0.5 * first.most) << name;
+    }
+    EXPECT_EQ(linearSolvers().create("cholmod", {}, settings)->iterations(), nullptr);
+}
+
 TEST(BiCgStabSolver, NoConvergenceIsAnErrorWithTheResidual) {
     const SparseMatrix A = gridOperator(30, 10.0); // nearly a Laplacian: far more than 3 iterations
     LinearSolverSettings settings;

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
                       steps ? 1e6 * wall / steps / flowCase.mesh().nCells() : 0.0);
             for (const auto& [phase, watch] : flowCase.flow().timers().all())
                 log::info("  {:<16} {:6.1f} %", phase, wall > 0 ? 100.0 * watch.seconds() / wall : 0.0);
+            for (const std::string& line : flowCase.flow().solverIterations())
+                log::info("  iterations of {}", line);
 
             if (const ForceCoeffs* fc = flowCase.forceCoeffs(); fc && !flowCase.timeHistory().empty()) {
                 const auto& t = flowCase.timeHistory();
