@@ -48,6 +48,7 @@ TEST(CylinderFoamDRL, CoarseRunWritesTimesForcesAndProbes) {
     const RunResult r = run((binDir / "cylinderFoamDRL").string() + " -case " + dir.string());
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("ms per step"), std::string::npos);
+    EXPECT_EQ(r.output.find("iterations of"), std::string::npos) << "direct solvers only"; // cholmod
     EXPECT_TRUE(fs::exists(dir / "0.025/U"));
     EXPECT_TRUE(fs::exists(dir / "0.05/p"));
     EXPECT_TRUE(fs::exists(dir / "0.05/phi"));
@@ -167,6 +168,10 @@ TEST(CylinderFoamDRL, SemiImplicitRunFromAnExplicitRunsFolderSaysItStartsAfresh)
               std::string::npos)
         << r.output;
     EXPECT_TRUE(fs::exists(dir / "0.021/phi_0"));
+    // the closing summary counts the biCGStab iterations of its velocity solve, as OpenFOAM's No Iterations
+    EXPECT_TRUE(std::regex_search(
+        r.output, std::regex(R"(iterations of U0,1: [0-9.]+ per solve \(at most [1-9][0-9]*\))")))
+        << r.output;
 }
 
 // The first step reports its Courant number, and explicit convection past where it tends to diverge says so
